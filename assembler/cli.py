@@ -1,5 +1,9 @@
 """`ddp116 asm`: assemble DAP-16 source files from the command line.
 
+Each FILE is its own program (DAP-16 assembled one card deck at a time); with
+``--format obj`` their object tapes follow one another on the output tape, with
+``slst`` or ``image`` they are linked by LDR-APM's rules (assembler/build.py).
+
 Exit status 0 only when there are no errors; with errors the object/image is
 not written (and a stale one of the same name is removed), so nothing can be
 mistaken for good output.  The listing is always written when asked for,
@@ -8,12 +12,14 @@ because it is where DAP's flags are shown.
 from __future__ import annotations
 
 import argparse
-import importlib
 import os
 import sys
 
-from .assemble import assemble
+from .build import assemble_each, link_parts
+from .linker import LinkError, write_map
+from .objtape_read import ObjectTapeError
 from .opcodes import MACHINES
+from .slst import SlstError
 
 FORMATS = ("obj", "slst", "image")
 SUFFIX = {"obj": ".obj", "slst": ".slst", "image": ".img"}
@@ -26,7 +32,8 @@ def _parser() -> argparse.ArgumentParser:
                     "DAP-16 relocatable object tape, or link it into a self-loading tape or a "
                     "memory image.")
     p.add_argument("files", nargs="+", metavar="FILE",
-                   help="source files, assembled as one program in the order given")
+                   help="source files; each is its own program (as each card deck was for "
+                        "DAP-16), linked in the order given for slst/image")
     p.add_argument("-o", "--output", metavar="OUT",
                    help="output file (default: first FILE with .obj/.slst/.img)")
     p.add_argument("--listing", metavar="FILE", help="write the DAP-16 style listing here")
@@ -38,6 +45,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--origin", metavar="ADDR", default=None,
                    help="load origin for slst/image (octal with a leading ' or 0o, "
                         "else decimal; default '1000)")
+    p.add_argument("--map", metavar="FILE",
+                   help="with slst/image: write the load map (entries and labels) here")
     p.add_argument("--xref", action="store_true", help="add a cross reference to the listing")
     p.add_argument("--reloc-flags", action="store_true",
                    help="mark relocatable words with R after the object column of the listing "
@@ -56,24 +65,19 @@ def parse_address(text: str) -> int:
     return int(t, 10)
 
 
-def _link_output(fmt: str, tape: bytes, origin: int | None, go: bool) -> bytes:
-    """Link one object tape with the project's linker (LDR-APM rules)."""
-    try:
-        linker = importlib.import_module("assembler.linker")
-    except ImportError as e:
-        raise SystemExit(f"ddp116 asm: --format {fmt} needs assembler.linker, which is not "
-                         f"available ({e}); use --format obj") from None
-    kwargs = {} if origin is None else {"origin": origin}
-    image = linker.link([tape], **kwargs)
+def link_output(fmt: str, image, go: bool) -> bytes:
+    """The bytes of an image in ``fmt`` (slst: a self-loading tape that starts the
+    program after loading when ``go`` and the image has a start address)."""
+    from .linker import write_image
+    from .slst import write_slst
     if fmt == "image":
-        return linker.write_image(image).encode("ascii")
-    try:
-        write_slst = importlib.import_module("assembler.slst").write_slst
-    except (ImportError, AttributeError) as e:
-        raise SystemExit("ddp116 asm: --format slst needs assembler.slst.write_slst, which is "
-                         f"not available ({e}); use --format obj or image") from None
-    # with an END start address the tape starts the program after loading
-    return write_slst(image, start=image.start if go else None)
+        return write_image(image).encode("ascii")
+    return write_slst(image, start=image.start if go else None,
+                      memory_words=image.memory_words)
+
+
+def _plural(n: int, word: str) -> str:
+    return f"{n} {word}{'s' if n != 1 else ''}"
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -96,36 +100,119 @@ def main(argv: list[str] | None = None) -> int:
         except OSError as e:
             print(f"ddp116 asm: cannot read {name}: {e.strerror}", file=sys.stderr)
             return 2
-    result = assemble(sources, machine=args.machine, cross_reference=args.xref,
-                      reloc_flags=args.reloc_flags)
-    for d in result.diagnostics:
-        print(d, file=sys.stderr)
+    results = assemble_each(sources, args.machine, cross_reference=args.xref,
+                            reloc_flags=args.reloc_flags)
+    for r in results:
+        for d in r.diagnostics:
+            print(d, file=sys.stderr)
     if args.listing:
         with open(args.listing, "w", encoding="latin-1") as f:
-            f.write(result.listing)
+            f.write("".join(r.listing for r in results))
     out = args.output or os.path.splitext(args.files[0])[0] + SUFFIX[args.format]
-    if not result.ok:
+    errors = sum(len(r.errors) for r in results)
+    flags = sum(r.flag_count for r in results)
+    warnings = sum(len(r.warnings) for r in results)
+    size = sum(r.size for r in results)
+    if errors:
         if os.path.exists(out):
             os.remove(out)
-        n = len(result.errors)
-        print(f"ddp116 asm: {n} error{'s' if n != 1 else ''} ({result.flag_count} DAP flag"
-              f"{'s' if result.flag_count != 1 else ''}); {out} not written", file=sys.stderr)
+        print(f"ddp116 asm: {_plural(errors, 'error')} ({_plural(flags, 'DAP flag')}); "
+              f"{out} not written", file=sys.stderr)
         return 1
-    data = result.object
-    if args.format != "obj":
+    if args.format == "obj":
+        # one object tape per program, one after the other, as LDR-APM reads them
+        data = b"".join(r.object for r in results)
+        image = None
+    else:
         try:
-            data = _link_output(args.format, result.object, origin, result.start is not None)
-        except SystemExit as e:
-            print(e, file=sys.stderr)
-            return 2
-        except Exception as e:  # the linker reports problems as exceptions
+            kwargs = {} if origin is None else {"origin": origin}
+            image = link_parts(results, **kwargs)
+        except LinkError as e:
             print(f"ddp116 asm: link failed: {e}", file=sys.stderr)
+            return 1
+        try:
+            data = link_output(args.format, image, image.start is not None)
+        except SlstError as e:
+            print(f"ddp116 asm: {e}", file=sys.stderr)
             return 1
     with open(out, "wb") as f:
         f.write(data)
-    print(f"{out}: {result.size} words ({result.size:o} octal), "
-          f"{len(result.warnings)} warning{'s' if len(result.warnings) != 1 else ''}")
+    if args.map:
+        if image is None:
+            print("ddp116 asm: --map needs --format slst or image", file=sys.stderr)
+            return 2
+        with open(args.map, "w") as f:
+            f.write(write_map(image))
+    print(f"{out}: {size} words ({size:o} octal), {_plural(warnings, 'warning')}")
     return 0
+
+
+def _link_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="ddp116 link",
+        description="Load DAP-16 object tapes (punched by ddp116 asm or by the original "
+                    "DAP-16) by LDR-APM's rules into a self-loading tape or a memory image, "
+                    "with a load map.")
+    p.add_argument("objects", nargs="+", metavar="OBJ", help="object tapes, loaded in order")
+    p.add_argument("-o", "--output", metavar="OUT",
+                   help="output file (default: first OBJ with .slst/.img)")
+    p.add_argument("--format", choices=("slst", "image"), default="slst",
+                   help="slst: self-loading system tape (default); image: memory image (text)")
+    p.add_argument("--map", metavar="FILE", help="write the load map here ('-': standard output)")
+    p.add_argument("--origin", metavar="ADDR", default=None,
+                   help="first relocatable location (default '1000)")
+    p.add_argument("--memory", metavar="WORDS", default="8192",
+                   help="memory size the program must fit (default 8192; 16K, 32K ...)")
+    return p
+
+
+def link_main(argv: list[str]) -> int:
+    args = _link_parser().parse_args(argv)
+    options = {}
+    try:
+        if args.origin is not None:
+            options["origin"] = parse_address(args.origin)
+        options["memory_words"] = parse_words(args.memory)
+    except ValueError as e:
+        print(f"ddp116 link: {e}", file=sys.stderr)
+        return 2
+    tapes = []
+    for name in args.objects:
+        try:
+            with open(name, "rb") as f:
+                tapes.append(f.read())
+        except OSError as e:
+            print(f"ddp116 link: cannot read {name}: {e.strerror}", file=sys.stderr)
+            return 2
+    try:
+        image = link_parts(tapes, **options)
+        data = link_output(args.format, image, image.start is not None)
+    except (LinkError, ObjectTapeError, SlstError) as e:
+        print(f"ddp116 link: {e}", file=sys.stderr)
+        return 1
+    out = args.output or os.path.splitext(args.objects[0])[0] + SUFFIX[args.format]
+    with open(out, "wb") as f:
+        f.write(data)
+    if args.map == "-":
+        sys.stdout.write(write_map(image))
+    elif args.map:
+        with open(args.map, "w") as f:
+            f.write(write_map(image))
+    size = len(image.program_addresses())
+    print(f"{out}: {size} words ({size:o} octal), start "
+          f"{'none' if image.start is None else format(image.start, '06o')}")
+    return 0
+
+
+def parse_words(text: str) -> int:
+    """A memory size in words: 8192, '20000, 8K (K = 1024, as SIMH and h16 write it)."""
+    t = text.strip()
+    try:
+        if t[-1:].upper() == "K":
+            return int(t[:-1], 10) * 1024
+        return parse_address(t)
+    except ValueError:
+        raise ValueError(f"memory size {text!r}: words (8192) or K (8K, 32K)") from None
 
 
 if __name__ == "__main__":

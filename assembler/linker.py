@@ -62,6 +62,8 @@ Image file format (``write_image``/``read_image``): text, octal numbers,
     MEMORY 020000
     START 001000            (or START NONE)
     SYMBOL SUBA 001000      (one line per entry name)
+    LABEL LOOP 001003       (every other label of the sources, when they were assembled
+                            with the image: symbolic addresses in boot and the monitor)
     ORG 001000              (a contiguous run of words follows)
     005004 015006 011005 000000 000005 000000 000017
     ORG 000100
@@ -103,6 +105,7 @@ class Image:
     words: dict[int, int] = field(default_factory=dict)
     start: int | None = None
     symbols: dict[str, int] = field(default_factory=dict)
+    labels: dict[str, int] = field(default_factory=dict)   # every known label (build.py)
     memory_words: int = 8192
     link_base: int = 0o100
     link_next: int = 0o100           # *BASE: next free link-table location
@@ -411,6 +414,12 @@ def write_map(image: Image) -> str:
         # like LDR-APM: the most recent reference (head of its thread) and **
         lines.append(f"{name:<6} {image.unresolved[name][-1]:06o}**")
     lines.append("MR" if image.unresolved else "LC")
+    labels = {n: a for n, a in image.labels.items() if image.symbols.get(n) != a}
+    if labels:
+        lines.append("")
+        lines.append("# labels of the sources (name, address)")
+        for name, addr in sorted(labels.items(), key=lambda na: (na[1], na[0])):
+            lines.append(f"#  {name:<6} {addr:06o}")
     lines.append("")
     lines.append("# subprograms (base, end, names)")
     for sp in image.subprograms:
@@ -432,6 +441,9 @@ def write_image(image: Image) -> str:
            "START NONE" if image.start is None else f"START {image.start:06o}"]
     for name, addr in image.symbols.items():
         out.append(f"SYMBOL {name} {addr:06o}")
+    for name, addr in image.labels.items():
+        if image.symbols.get(name) != addr:
+            out.append(f"LABEL {name} {addr:06o}")
     for lo, hi in image.ranges():
         out.append(f"ORG {lo:06o}")
         for a in range(lo, hi + 1, 8):
@@ -476,6 +488,8 @@ def read_image(text: str) -> Image:
             img.start = None if f[1].upper() == "NONE" else octal(f[1])
         elif key == "SYMBOL" and len(f) == 3:
             img.symbols[f[1]] = octal(f[2])
+        elif key == "LABEL" and len(f) == 3:
+            img.labels[f[1]] = octal(f[2])
         elif key == "ORG" and len(f) == 2:
             loc = octal(f[1])
         elif key == "END" and len(f) == 1:
@@ -497,4 +511,5 @@ def read_image(text: str) -> Image:
         raise ValueError("empty image file")
     if not ended:
         raise ValueError("image file has no END line (truncated?)")
+    img.labels = {**img.labels, **img.symbols}
     return img

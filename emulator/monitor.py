@@ -13,6 +13,7 @@ from pathlib import Path
 
 from . import isa
 from .machine import Machine
+from .symbols import Symbols
 
 HELP = """\
 Commands (numbers: 123 decimal, '177 octal, 0x7f hex; register and memory values are
@@ -83,6 +84,7 @@ class Monitor:
         self.quit = False
         self.tty_column = 0
         self.extra_help: list[str] = []
+        self.symbols = Symbols()            # the program's labels (tools/boot fills it)
         # how g/cont run the machine; tools/ sets a terminal-teletype runner for
         # interactive use: runner(limit, breakpoints, tracer) -> stop reason
         self.runner = None
@@ -181,6 +183,36 @@ class Monitor:
             raise MonitorError(f"unknown command {word!r} (type help)")
         cmd(rest)
 
+    def address(self, text: str) -> int:
+        """An address as typed: a number, or a label of the program (LABEL, LABEL+n)."""
+        addr = self.symbols.resolve(text, parse_number)
+        if addr is None:
+            try:
+                addr = parse_number(text)
+            except MonitorError:
+                raise MonitorError(f"not a number or label: {text.strip()!r}") from None
+        return addr
+
+    def where(self, addr: int) -> str:
+        """'ADDR, with (LABEL+n) when the program has a label near it."""
+        name = self.symbols.describe(addr)
+        return f"'{addr:06o}" + (f" ({name})" if name else "")
+
+    def _range(self, arg: str) -> tuple[int, int]:
+        """ADDR or ADDR-ADDR (labels allowed, so LABEL-n is tried as one address)."""
+        try:
+            a = self.address(arg)
+            return a, a
+        except MonitorError:
+            pass
+        for i, ch in enumerate(arg):
+            if ch == "-" and i:
+                try:
+                    return self.address(arg[:i]), self.address(arg[i + 1:])
+                except MonitorError:
+                    continue
+        raise MonitorError(f"not an address or range: {arg.strip()!r}")
+
     def _file(self, arg: str) -> tuple[Path, bool]:
         if not arg:
             raise MonitorError("file name needed")
@@ -211,7 +243,7 @@ class Monitor:
 
     def c_go(self, arg):
         if arg:
-            self.m.cpu.p = parse_number(arg)
+            self.m.cpu.p = self.address(arg)
         self._run()
 
     def c_cont(self, arg):
@@ -243,9 +275,11 @@ class Monitor:
 
     def _tracer(self):
         f = self.trace_file
+        describe = self.symbols.describe
         def tracer(cyc, p, w, a, b, x, c):
+            name = describe(p)
             f.write(f"{cyc:010d} {p:06o} {w:06o} {isa.mnemonic(w):<16} "
-                    f"A={a:06o} B={b:06o} X={x:06o} C={c}\n")
+                    f"A={a:06o} B={b:06o} X={x:06o} C={c}{'  ' + name if name else ''}\n")
         return tracer
 
     def c_step(self, arg):
@@ -291,16 +325,12 @@ class Monitor:
         size = len(self.m.memory)
         if "," in arg:
             a, v = arg.split(",", 1)
-            addr = parse_number(a)
+            addr = self.address(a)
             if not 0 <= addr < size:
                 raise MonitorError(f"address '{addr:o} outside memory")
             self.m.deposit(addr, [parse_number(v)])
             return
-        if "-" in arg[1:]:
-            a, b = arg.split("-", 1) if not arg.startswith("-") else (arg, arg)
-            lo, hi = parse_number(a), parse_number(b)
-        else:
-            lo = hi = parse_number(arg)
+        lo, hi = self._range(arg)
         if not (0 <= lo <= hi < size):
             raise MonitorError("address outside memory")
         for base in range(lo, hi + 1, 8):
@@ -314,13 +344,13 @@ class Monitor:
         self.limit = self.m.cpu.cycles + parse_number(arg)
 
     def c_break(self, arg):
-        self.breakpoints.add(parse_number(arg))
+        self.breakpoints.add(self.address(arg))
 
     def c_unbreak(self, arg):
-        self.breakpoints.discard(parse_number(arg))
+        self.breakpoints.discard(self.address(arg))
 
     def c_breaks(self, arg):
-        self.say(" ".join(f"'{b:06o}" for b in sorted(self.breakpoints)) or "no breakpoints")
+        self.say(", ".join(self.where(b) for b in sorted(self.breakpoints)) or "no breakpoints")
 
     def c_trace(self, arg):
         if self.trace_file:

@@ -100,6 +100,7 @@ class ServoPlant:
         self._rec_file = None
         self._rec_writer = None
         self._rec_every = 0
+        self._rec_last = None        # the last row written, less its time
 
     # ------------------------------------------------------------------ ArmPlant
     def advance_to(self, t: float) -> None:
@@ -109,22 +110,16 @@ class ServoPlant:
         wrote = False
         while self._n < target:
             if self._quiet and self._still_quiet():
-                # Nothing can change until an input does: jump, keeping the recorder.
+                # Nothing can change until an input does: jump (the recorder keeps
+                # the state the arm came to rest in, once).
                 if self._rec_writer is not None:
-                    k = self._rec_every
-                    nxt = (self._n // k + 1) * k
-                    while nxt <= target:
-                        self._n = nxt
-                        self._write_row()
-                        nxt += k
-                        wrote = True
+                    wrote = self._write_row() or wrote
                 self._n = target
                 break
             self._step()
             self._n += 1
             if self._rec_writer is not None and self._n % self._rec_every == 0:
-                self._write_row()
-                wrote = True
+                wrote = self._write_row() or wrote
         if wrote:
             self._rec_file.flush()
 
@@ -266,13 +261,15 @@ class ServoPlant:
 
     def record(self, csv_path, interval: float = 0.01) -> None:
         """Record the trajectory to a CSV file, one row every ``interval`` seconds of
-        machine time (a multiple of dt), starting with the present state."""
+        machine time (a multiple of dt) while anything changes, starting with the present
+        state; a row equal to the previous one but for the time is not written."""
         self.stop_recording()
         k = max(1, int(round(interval / self.dt)))
         self._rec_file = open(csv_path, "w", newline="")
         self._rec_writer = csv.writer(self._rec_file)
         self._rec_writer.writerow(self.CSV_COLUMNS)
         self._rec_every = k
+        self._rec_last = None
         self._write_row()
         self._rec_file.flush()
 
@@ -284,7 +281,9 @@ class ServoPlant:
 
     close = stop_recording
 
-    def _write_row(self) -> None:
+    def _write_row(self) -> bool:
+        """Write a row if anything changed since the last one (so the file holds only
+        the motion, however long the arm stands still); True if written."""
         units = counts_to_units(self._pos)
         hv = forward_counts(self._pos, n=self.hand_length)
         row = ([f"{self.time:.6f}"] + [f"{p:.4f}" for p in self._pos]
@@ -292,7 +291,11 @@ class ServoPlant:
                + [f"{h:.4f}" for h in hv]
                + [f"{self.grip:.4f}", f"{self.rotation:.4f}",
                   int(self._tripped), int(self._computer)])
+        if row[1:] == self._rec_last:
+            return False
+        self._rec_last = row[1:]
         self._rec_writer.writerow(row)
+        return True
 
     # ---------------------------------------------------------------- internals
     def _check_time(self, t: float) -> None:

@@ -1,4 +1,4 @@
-"""``ddp116 bench``: emulator speed, measured (never asserted in a test).
+"""ddp116 bench: emulator speed, measured (never asserted in a test).
 
 (a) a CPU-bound loop (LDA/ADD/STA/IRS/JMP with indexing and indirection mixed in),
 (b) a teletype-bound program printing a few hundred characters at 10 char/s, run

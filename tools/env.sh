@@ -6,11 +6,11 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VENV="$ROOT/.venv"
 STAMP="$VENV/.installed-$(sha1sum "$ROOT/pyproject.toml" | cut -c1-12)"
 if [ ! -f "$STAMP" ]; then
-  echo "[setup] creating $VENV and installing ddp116 with numpy and pytest (once)..." >&2
+  echo "[setup] creating $VENV and installing ddp116 with numpy, pytest and matplotlib (once)..." >&2
   python3 -m venv "$VENV"
   LOG="$VENV/install.log"
   if ! { "$VENV/bin/python" -m pip install --upgrade pip &&
-         "$VENV/bin/python" -m pip install -e "$ROOT[test]"; } >"$LOG" 2>&1; then
+         "$VENV/bin/python" -m pip install -e "$ROOT[test,plot]"; } >"$LOG" 2>&1; then
     cat "$LOG" >&2
     echo "[setup] installation failed; the log above is also in $LOG" >&2
     exit 1

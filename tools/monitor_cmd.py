@@ -1,4 +1,4 @@
-"""``ddp116 monitor``: build a machine and drive it from a script or the keyboard."""
+"""ddp116 monitor: build a machine and drive it from a script or the keyboard."""
 from __future__ import annotations
 
 import argparse
@@ -9,6 +9,7 @@ from pathlib import Path
 from emulator import isa
 from emulator.machine import Machine
 from emulator.monitor import HELP, Monitor
+from tools.boot import memory_words
 
 
 def build_parser():
@@ -17,7 +18,8 @@ def build_parser():
     p.add_argument("script", nargs="?", help="monitor script (relative file names "
                    "resolve against its folder); without it, an interactive prompt")
     p.add_argument("--machine", choices=sorted(isa.MODELS), default="ddp116")
-    p.add_argument("--memory", type=int, help="memory size in words (4096-32768)")
+    p.add_argument("--memory", type=memory_words,
+                   help="memory size: 4096-32768 words, or 4K, 8K, 16K, 32K")
     p.add_argument("--illegal", choices=("stop", "nop"), default="stop",
                    help="what an instruction the machine lacks does (default: stop)")
     p.add_argument("--no-idle-skip", action="store_true",

@@ -1,11 +1,11 @@
-"""``ddp116 profile``: where a run's machine time goes, per DAP subroutine.
+"""ddp116 profile: where a run's machine time goes, per DAP subroutine.
 
-Runs a program exactly as ``ddp116 boot`` would (same options), non-interactively and
+Runs a program exactly as ddp116 boot would (same options), non-interactively and
 as fast as the host allows, and charges every instruction's cycles -- including the
 cycles of device waits that were skipped -- to the subroutine whose entry point is the
 nearest one at or below the instruction's address.  Subroutines are the program's
 entry points (the linker's map) and, for DAP sources, every label that some JST in
-memory calls.  Code below the first one is charged to ``(before first entry)``.
+memory calls.  Code below the first one is charged to (before first entry).
 Cycles are exact; the instruction column counts a skipped device-wait loop once.
 """
 from __future__ import annotations
@@ -120,5 +120,7 @@ def main(argv) -> int:
         with open(args.output, "w") as f:
             f.write(text + "\n")
     else:
+        if setup.session.mid_line:
+            print()          # the teletype stopped mid-line (at a prompt): table below it
         print(text)
     return 0

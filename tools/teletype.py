@@ -111,14 +111,15 @@ class Session:
             if limit is not None and cpu.cycles >= limit:
                 self.reason = "limit"
                 break
+            if self.lines:
+                self._feed()
             if self.interactive:
+                # scripted lines first (boot --stay), then the keyboard
                 if self._keyboard():
                     wall0, mach0 = time.monotonic(), m.seconds
-            else:
-                self._feed()
-                if not self.lines and self.waiting_for_input():
-                    self.reason = "script done"
-                    break
+            elif not self.lines and self.waiting_for_input():
+                self.reason = "script done"
+                break
             if self.speed is not None:
                 ahead = (m.seconds - mach0) / self.speed - (time.monotonic() - wall0)
                 if ahead > 0:

@@ -105,14 +105,20 @@ def test_recorder_writes_trajectory(tmp_path):
     assert set(ServoPlant.CSV_COLUMNS) == set(rows[0])
 
 
-def test_recorder_covers_quiet_jumps(tmp_path):
+def test_recorder_writes_only_while_something_moves(tmp_path):
     path = tmp_path / "idle.csv"
-    p = ServoPlant()
+    p = ServoPlant(computer_control=True)
     p.record(path, interval=0.5)
-    p.advance_to(10.0)
+    p.advance_to(10.0)                        # at rest: the first row only
+    p.set_buffer(4, 530, 10.0)                # 18 counts: a short move of X
+    p.advance_to(30.0)
     p.close()
+    t = [float(r["t"]) for r in csv.DictReader(open(path))]
+    assert t[0] == 0.0 and t == sorted(t)
+    assert len([x for x in t if x < 10.0]) <= 2     # the start, the state at rest
+    assert t[-1] < 13.0                       # came to rest; the rest is not recorded
     rows = list(csv.DictReader(open(path)))
-    assert len(rows) == 21
+    assert float(rows[-1]["X_counts"]) == pytest.approx(530, abs=0.5)
 
 
 @pytest.mark.parametrize("z,n,below", [(-24.0, 9.0, False), (-24.0, 15.0, True)])
