@@ -187,10 +187,9 @@ class Monitor:
         """An address as typed: a number, or a label of the program (LABEL, LABEL+n)."""
         addr = self.symbols.resolve(text, parse_number)
         if addr is None:
-            try:
-                addr = parse_number(text)
-            except MonitorError:
-                raise MonitorError(f"not a number or label: {text.strip()!r}") from None
+            if text.strip()[:1].isalpha():
+                raise MonitorError(f"not a number or label: {text.strip()!r}")
+            addr = parse_number(text)
         return addr
 
     def where(self, addr: int) -> str:
@@ -203,15 +202,15 @@ class Monitor:
         try:
             a = self.address(arg)
             return a, a
-        except MonitorError:
-            pass
+        except MonitorError as e:
+            error = e
         for i, ch in enumerate(arg):
             if ch == "-" and i:
                 try:
                     return self.address(arg[:i]), self.address(arg[i + 1:])
                 except MonitorError:
                     continue
-        raise MonitorError(f"not an address or range: {arg.strip()!r}")
+        raise error
 
     def _file(self, arg: str) -> tuple[Path, bool]:
         if not arg:
