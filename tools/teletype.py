@@ -1,9 +1,10 @@
 """The user's terminal as the machine's ASR-33, with machine time paced to wall time.
 
 The machine runs in short slices of machine time.  Between slices the session hands
-typed keys to the teletype, feeds scripted lines when the program waits for input,
-and sleeps just enough that machine time keeps pace with the wall clock (or not at
-all with ``speed=None``: as fast as the host allows, idle time skipped).  Wall time
+typed keys to the teletype, feeds scripted lines (a key at a time) when the program
+waits for input, and sleeps just enough that machine time keeps pace with the wall
+clock (or not at all with ``speed=None``: as fast as the host allows, idle time
+skipped).  Wall time
 is used only for this pacing; it never enters the machine.
 
 Ctrl-E (as in SIMH) leaves the teletype for the console monitor; ``cont`` there
@@ -30,6 +31,7 @@ class Session:
         self.mon = monitor
         self.speed = speed
         self.lines = list(lines or [])
+        self.typing = ""                    # the rest of the scripted line being typed
         self.prompt = prompt
         self.transcript = transcript
         self.out = out or sys.stdout
@@ -66,7 +68,7 @@ class Session:
     # --- scripted input ------------------------------------------------------------------
     def waiting_for_input(self) -> bool:
         asr = self.m.asr
-        if asr.output_mode and asr.busy or asr.keys or asr.ready:
+        if asr.output_mode and asr.busy or asr.keys_pending or asr.ready:
             return False
         if self.prompt is not None:
             return bytes(asr.printed).decode("ascii", "replace").endswith(self.prompt) and \
@@ -75,10 +77,17 @@ class Session:
         return not asr.output_mode and self.m.cpu.cycles - self.last_output >= quiet
 
     def _feed(self) -> None:
-        if self.lines and self.waiting_for_input():
-            line = self.lines.pop(0)
-            self.fed_at_output = len(self.m.asr.printed)
-            self.m.asr.type(line.rstrip("\n") + "\r")
+        """A line is started when the program waits for input; its keys (and the
+        RETURN) are typed one at a time, each when the teletype is back in input
+        mode with nothing printing and no key unread, as by an operator who
+        watches the paper (the ASR prints every key: docs/emulator.md)."""
+        asr = self.m.asr
+        if not self.typing and self.lines and self.waiting_for_input():
+            self.fed_at_output = len(asr.printed)
+            self.typing = self.lines.pop(0).rstrip("\n") + "\r"
+        if self.typing and not (asr.output_mode or asr.busy or asr.keys_pending):
+            asr.type(self.typing[0])
+            self.typing = self.typing[1:]
 
     # --- the loop --------------------------------------------------------------------------
     def run(self, limit: int | None = None, breakpoints=(), tracer=None) -> str:
@@ -111,13 +120,13 @@ class Session:
             if limit is not None and cpu.cycles >= limit:
                 self.reason = "limit"
                 break
-            if self.lines:
+            if self.lines or self.typing:
                 self._feed()
             if self.interactive:
                 # scripted lines first (boot --stay), then the keyboard
                 if self._keyboard():
                     wall0, mach0 = time.monotonic(), m.seconds
-            elif not self.lines and self.waiting_for_input():
+            elif not self.lines and not self.typing and self.waiting_for_input():
                 self.reason = "script done"
                 break
             if self.speed is not None:

@@ -1,10 +1,17 @@
 """ASR-33 teletype on device '04: keyboard, printer, 10 characters per second.
 
-Input mode (OCP '0004) delivers keys to the program, output mode (OCP '0104) prints
-what the program sends.  Both directions take one character time, 11 bits at 110
-baud = 100 ms of machine time.  Keys come from the host as a queue and are delivered
-one per character time while the device is in input mode, so a host that types
-faster than the machine reads loses nothing (choice, docs/emulator.md).
+The keyboard and the printer share the teletype's line, as on the Series 16: every
+key typed goes to the printer as well as to the interface, so the ASR prints what is
+typed (local copy) and a program never echoes.  Input mode (OCP '0004) delivers keys
+to the program, output mode (OCP '0104) prints what the program sends.  A character
+takes one character time on the line either way, 11 bits at 110 baud = 100 ms of
+machine time; while a key's copy is printing the printer is busy, and the program's
+next character waits for it.  Keys come from the host as a queue (the keyboard, or a
+script standing for the ASR's reader) and one is typed each time the line is free in
+input mode, so a host that types faster than the machine reads loses nothing; a key
+the interface misses because the program selected output mode while it was being
+typed is sent again, without a second copy, at the next input mode (choices,
+docs/emulator.md).
 """
 from __future__ import annotations
 
@@ -26,20 +33,20 @@ class ASR33(Device):
     addresses = (0o04,)
     mask_bit = 0o000040
 
-    def __init__(self, char_time_us: float = CHAR_TIME_US, local_copy: bool = False):
+    def __init__(self, char_time_us: float = CHAR_TIME_US):
         self.char_time_us = char_time_us
-        self.local_copy = local_copy      # printer prints keys typed in input mode
         self.keys: deque[int] = deque()
         self.printed = bytearray()        # everything printed, 7-bit ASCII
         self.on_print = None              # callback(char) for a live terminal
-        self.on_key_wanted = None         # callback() when the keyboard queue is empty
         self.reset_state()
 
     def reset_state(self):
         self.output_mode = False
         self.ready = False
-        self.busy = False
+        self.busy = False                 # the line carries a character (program's or key's)
         self.buffer = 0
+        self.key_on_line = None           # the key being typed: printed, not yet received
+        self.held = None                  # a key the interface missed (output mode)
 
     def reset(self):
         super().reset()
@@ -48,6 +55,13 @@ class ASR33(Device):
     def attach(self, bus):
         super().attach(bus)
         self.char_time = self.clock.us(self.char_time_us)
+
+    @property
+    def keys_pending(self) -> bool:
+        """A key typed but not yet read by the program (queued, on the line, held or
+        waiting in the buffer)."""
+        return (bool(self.keys) or self.key_on_line is not None or self.held is not None
+                or (self.ready and not self.output_mode))
 
     # --- host side ---------------------------------------------------------------------
     def type(self, text: str | bytes) -> None:
@@ -63,16 +77,28 @@ class ASR33(Device):
         self._want_input()
 
     def _want_input(self):
-        if not self.output_mode and self.keys and not self.timer_running and not self.ready:
-            self.start_timer(self.char_time, self._key_arrives, "ASR key")
-
-    def _key_arrives(self):
-        if self.output_mode or not self.keys:
+        """Type the next key if the line is free in input mode and no key is unread;
+        a held key goes first, without a second copy."""
+        if self.output_mode or self.busy or self.ready:
             return
-        self.buffer = self.keys.popleft()
-        if self.local_copy:
-            self._print(self.buffer)
-        self._set_ready(True)
+        if self.held is not None:
+            self.key_on_line, self.held = self.held, None
+        elif self.keys:
+            self.key_on_line = self.keys.popleft()
+            self._print(self.key_on_line)    # the local copy
+        else:
+            return
+        self.busy = True
+        self.start_timer(self.char_time, self._key_received, "ASR key")
+
+    def _key_received(self):
+        self.busy = False
+        ch, self.key_on_line = self.key_on_line, None
+        if self.output_mode:              # the interface was not listening: the key
+            self.held = ch                # is sent again at the next input mode
+        else:
+            self.buffer = ch
+        self._set_ready(True)             # a key, or the printer free for output
 
     def _print(self, ch):
         ch &= 0o177
@@ -93,14 +119,14 @@ class ASR33(Device):
 
     # --- I/O instructions --------------------------------------------------------------
     def ocp(self, fn, dev):
-        if fn == 0:                       # input mode
-            self.output_mode = False
-            self._set_ready(False)
-            if not self.busy:
-                self._want_input()
-        elif fn == 1:                     # output mode: ready at once if not printing
-            if not self.output_mode and not self.busy:
-                self.stop_timer()          # a key in flight stays in the queue
+        if fn == 0:                       # input mode (a no-op in input mode, as SIMH)
+            if self.output_mode:
+                self.output_mode = False
+                self._set_ready(False)
+            self._want_input()
+        elif fn == 1:                     # output mode: ready at once if the line is free
+            if not self.output_mode and self.ready:
+                self.held = self.buffer   # a key not read yet: sent again later
             self.output_mode = True
             self._set_ready(not self.busy)
         else:
@@ -142,4 +168,5 @@ class ASR33(Device):
     def status(self):
         return (f"{'output' if self.output_mode else 'input'} mode, "
                 f"{'ready' if self.ready else 'not ready'}{', busy' if self.busy else ''}, "
-                f"{len(self.keys)} key(s) queued")
+                f"{len(self.keys)} key(s) queued"
+                + (", a key held" if self.held is not None else ""))

@@ -11,6 +11,9 @@ real load), deposits the words into an emulated DDP-116 and calls one routine:
     r = s.call("INPT", args=["DEC   8"], keys="7.5\\r")  # inline argument words
     r.printed                                         # what the ASR printed
 
+Keys are typed one at a time, each when the program asks for a key (IASR), as an
+operator who watches the paper types; ``typeahead=True`` types them all at once.
+
 The driver is::
 
     CALL CALL  <ENTRY>         (JST through the loader's call block)
@@ -163,7 +166,7 @@ class Session:
 
     def call(self, entry: str, a: int = 0, b: int = 0, c: int = 0, x: int | None = None,
              args=(), data=(), keys: str | bytes | None = None, limit_s: float = 1.0,
-             memory: dict | None = None) -> CallResult:
+             memory: dict | None = None, typeahead: bool = False) -> CallResult:
         prog = self.program(entry, args, data)
         self.load(prog)
         m = self.machine
@@ -179,17 +182,33 @@ class Session:
         cpu.c = c & 1
         cpu.p = prog.call
         printed_before = len(m.asr.printed)
-        if keys:
-            m.asr.type(keys)
         start = cpu.cycles
         limit = start + int(limit_s / CYCLE_US * 1e6 * 2)
-        reason = cpu.run(limit)
+        reason = self._run_typing(prog, keys or "", typeahead, limit)
         half = cpu.cycles - start - HLT_HALF_CYCLES
         printed = bytes(m.asr.printed[printed_before:]).decode("ascii", "replace")
         if reason != "HLT" or cpu.p != prog.hlt + 1:
             raise DapError(f"{entry}: stopped ({reason}) at {cpu.p:06o}, expected HLT at "
                            f"{prog.hlt:06o}; printed {printed!r}")
         return CallResult(cpu.a, cpu.b, m.memory[0], cpu.c, half / 2, half, printed, reason)
+
+    def _run_typing(self, prog: Program, keys, typeahead: bool, limit: int) -> str:
+        """Run to ``limit``.  The operator types each key when the program asks for
+        one (IASR entered, no key typed and unread), or, with ``typeahead``, all
+        at once: keys typed while the program types are printed where they fall."""
+        m, cpu = self.machine, self.machine.cpu
+        iasr = prog.image.symbols.get("IASR")
+        if typeahead or iasr is None:
+            if keys:
+                m.asr.type(keys)
+            return cpu.run(limit)
+        keys = [keys[i:i + 1] for i in range(len(keys))]
+        while True:
+            reason = cpu.run(limit, breakpoints={iasr + 1} if keys else ())
+            if not reason.startswith("breakpoint"):
+                return reason
+            if not m.asr.keys_pending:
+                m.asr.type(keys.pop(0))
 
     def read(self, entry: str, label: str, count: int = 1, args=(), data=()) -> list[int]:
         """Words at a driver label (the driver of ``entry``/``args``/``data``)."""

@@ -1,5 +1,5 @@
 """dap_src/lib/tty.dap on the emulated ASR-33: input forms of Appendix I, the slash on
-illegal input, echo, scaled output (OUTP, TANG), octal in/out, messages."""
+illegal input, the ASR's local copy, scaled output (OUTP, TANG), octal in/out, messages."""
 from fractions import Fraction
 import math
 
@@ -82,7 +82,7 @@ APPENDIX_I = ["+2", "2", "2.0", "-2", "-2.0", ".2", "0.2"]
 def test_inpt_appendix_i_forms(tty, text):
     r = inpt(tty, text + "\r")
     assert r.signed_a == round_away(Fraction(text) * 128)
-    assert r.printed == text + "\r\n"                 # echoed, CR as CR LF
+    assert r.printed == text + "\r\n"                 # the ASR's copy, then IASR's LF
     assert "/" not in r.printed
 
 
@@ -199,7 +199,18 @@ def test_mssg_crlf_t2cr_out2(tty):
     assert tty.call("OUT1", a=0o252).printed == "*"
 
 
-def test_iasr_reads_and_echoes_one_key(tty):
+def test_typed_ahead_keys_print_where_they_fall(tty):
+    """All keys typed at once: the key after the illegal '.' is already printing
+    when INPT wants its slash, so the slash waits and follows it; so does the LF
+    after the RETURN.  Every key is printed once and none is lost."""
+    r = tty.call("INPT", args=["DEC   8"], keys="2.3.4\r5\r", typeahead=True, limit_s=60)
+    assert r.signed_a == 4 * 128
+    assert r.printed == "2.3.4/\r5\n"
+    assert tty.asr.keys_pending                    # "5\r" is still there for the next read
+    assert tty.call("INPT", args=["DEC   8"], limit_s=60).signed_a == 5 * 128
+
+
+def test_iasr_reads_one_key_the_asr_prints_it(tty):
     r = tty.call("IASR", keys="Q")
     assert r.a == 0o321 and r.printed == "Q"
     r = tty.call("IASR", keys="\r")

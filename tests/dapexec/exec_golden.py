@@ -42,7 +42,7 @@ CASES: dict[str, list[str]] = {
 
 def waiting(r: ExecRun) -> bool:
     asr = r.m.asr
-    return not (asr.output_mode and asr.busy or asr.keys or asr.ready)
+    return not (asr.output_mode and asr.busy or asr.keys_pending or asr.ready)
 
 
 def run_to_wait(r: ExecRun, limit_s: float = 300.0) -> None:

@@ -5,6 +5,7 @@ teletype like an operator: one scripted line each time the program waits for inp
 
     r = ExecRun()                     # assembled, linked, loaded, started
     r.script(["T 5"])                 # type lines, run until the program waits again
+                                      # (a key at a time, each when the program asks)
     r.printed, r.plant.state(), r.gpi.reports, r.seconds
 """
 from __future__ import annotations
@@ -37,9 +38,15 @@ class ExecSession(Session):
         self.ret = labels["ICH2"] + 1
         self.iasr = range(labels["IASR"] + 3, labels["IASR"] + 5)   # IASR's INA loop
 
+    def _feed(self) -> None:
+        """One item of ``lines`` (a key, or a whole line typed at once) each time
+        the program waits for input."""
+        if self.lines and self.waiting_for_input():
+            self.m.asr.type(self.lines.pop(0))
+
     def waiting_for_input(self) -> bool:
         asr = self.m.asr
-        if asr.output_mode or asr.busy or asr.keys or asr.ready:
+        if asr.output_mode or asr.busy or asr.keys_pending or asr.ready:
             return False
         p = self.m.cpu.p
         return (p in self.loop or p in self.iasr
@@ -66,11 +73,14 @@ class ExecRun:
         sync(self.m, self.gpi)
         return r
 
-    def script(self, lines, max_s: float = 120.0) -> str:
-        """Type ``lines`` (one each time the program waits for input) and run until
-        the program waits again after the last one; returns what was printed."""
+    def script(self, lines, max_s: float = 120.0, typeahead: bool = False) -> str:
+        """Type ``lines`` and run until the program waits again after the last one;
+        returns what was printed.  The operator types each key when the program
+        waits for one, or with ``typeahead`` a whole line (and its RETURN) at once
+        each time it waits: keys typed while it types are printed where they fall."""
         before = len(self.m.asr.printed)
-        self.session.lines = list(lines)
+        lines = [line + "\r" for line in lines]
+        self.session.lines = lines if typeahead else [k for line in lines for k in line]
         reason = self.run(max_s)
         if reason != "script done":
             raise AssertionError(f"program did not come back for input ({reason}); "

@@ -89,7 +89,7 @@ def test_V_moves_the_hand_along_the_hand_vector_in_a_straight_line(exe):
     assert np.dot(move, d) == pytest.approx(7.5, abs=0.25)
     off = [np.linalg.norm((p - h0) - np.dot(p - h0, d) * d) for p in path]
     assert max(off) < 0.3                         # a straight line
-    assert "V DIST:  7.5" in exe.printed
+    assert "V  DIST: 7.5" in exe.printed     # typed at once: the blank printed before DIST:
 
 
 def test_V_from_rest_goes_straight_down(exe):
@@ -300,9 +300,9 @@ def test_typed_ahead_M_after_an_interrupt_is_not_an_interrupt(exe):
     exe.keys("M A X 20 T\r")
     exe.run_for(4.0)
     exe.keys("K")
-    exe.run_for(1.6)
-    assert exe.printed.endswith("INTERRUPTED\r\n> ")
-    out = exe.script(["M A X 0 Y 1 T"])
+    exe.run_for(2.0)
+    assert exe.printed.endswith("K\r\nINTERRUPTED\r\n> ")   # the ASR printed the K
+    out = exe.script(["M A X 0 Y 1 T"], typeahead=True)
     assert out == "M A X 0 Y 1 T\n> "
     u = units(exe.state())
     assert abs(u[4]) <= 1.5 * COUNT[4] and abs(u[5] - 1) <= 1.5 * COUNT[5]

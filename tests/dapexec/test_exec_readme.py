@@ -8,8 +8,9 @@ import pytest
 from execrun import ExecRun
 from tools.boot import ROOT
 
+# each item typed when the program waits for input (after a prompt such as DIST:)
 KEYS = ["T 5\r", "V", "7.5\r", "T 5\r", "M A X 10.5 Y -3 T\r", "T 6\r", "M I X 1O",
-        "10.5 T\r", "I 1\r", "L 2.5\r", "T 6\r", "Q\r"]
+        "10.5 T\r", "I 1\r", "L", " 2.5\r", "T 6\r", "Q\r", "V", " 20\r"]
 
 
 def readme_example():
@@ -38,11 +39,11 @@ def test_readme_worked_example_is_real():
         while not r.session.waiting_for_input():
             r.run_for(0.5)
 
-    for k in KEYS:
+    for k in KEYS[:-1]:
         key(k)
-    r.keys("V 20\r")
+    r.keys(KEYS[-1])
     r.run_for(4.0)
-    r.keys(" ")
+    r.keys("\r")                       # RETURN during the motion: the carriage is home
     r.run_for(2.0)
     key("T 5\r")
     got = [ln.rstrip() for ln in r.printed.replace("\r", "").split("\n")][1:]

@@ -68,6 +68,58 @@ def test_keyboard_delivers_keys_at_ten_per_second_with_bit_8_set(idle_skip):
     assert 0.3 <= m.seconds < 0.301
 
 
+def test_the_asr_prints_every_key_as_it_is_typed():
+    """Local copy: a program that only reads keys still gets them on paper, once."""
+    m = Machine("ddp116")
+    m.deposit(0o1000, keyboard_program())
+    m.deposit(0o200, [(-3) & 0xFFFF])
+    m.asr.type("ab\n")
+    m.cpu.p = 0o1000
+    assert m.cpu.run(10**10) == "HLT"
+    assert bytes(m.asr.printed) == b"AB\r"
+
+
+def read_then_print_program():
+    """Input mode, read one key; output mode, print '*' and halt.  '300 = the key."""
+    return [OCP | 0o004,
+            INA | 0o1004, JMP | CUR | 0o001,   # 1001, 1002
+            STA | 0o300,
+            OCP | 0o104,
+            LDA | 0o301, OTA | 0o004, JMP | CUR | 0o006,   # 1005-1007
+            OCP | 0o004,
+            INA | 0o1004, JMP | CUR | 0o011,   # 1011, 1012
+            STA | 0o302, HLT]
+
+
+def test_output_waits_while_a_typed_ahead_key_prints_and_the_key_is_kept():
+    """The second key is typed the moment the first is read; the program's '*'
+    waits for its copy (one character time); the interface, in output mode, missed
+    the key, so it is sent again (not printed again) once '*' is out and input mode
+    is back."""
+    m = Machine("ddp116")
+    m.deposit(0o1000, read_then_print_program())
+    m.deposit(0o301, [0o252])
+    m.asr.type("XY")
+    m.cpu.p = 0o1000
+    assert m.cpu.run(10**10) == "HLT"
+    assert bytes(m.asr.printed) == b"XY*"
+    assert m.examine(0o300, 3) == [0o330, 0o252, 0o331]
+    # X 0.1 s, Y's copy 0.1 s, '*' 0.1 s, Y sent again 0.1 s
+    assert 0.4 <= m.seconds < 0.401
+    assert not m.asr.keys_pending
+
+
+def test_input_mode_again_does_not_drop_a_key():
+    m = Machine("ddp116")
+    m.asr.ocp(0, 4)
+    m.asr.type("K")
+    m.clock.now = m.clock.next_time
+    m.clock.run_due()
+    assert m.asr.ready
+    m.asr.ocp(0, 4)                          # as SIMH: no change in input mode
+    assert m.asr.ina(0, 4) == 0o313
+
+
 def reader_program(n):
     return [OCP | 0o001, 0o140040, STA | 0,
             INA | 0o1001, JMP | CUR | 0o003,

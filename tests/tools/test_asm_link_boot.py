@@ -13,7 +13,7 @@ DEMO = str(ROOT / "dap_src" / "demo" / "hello.dap")
 FILES = [str(p) for p in DEFAULT_PROGRAM]
 T5 = ("\nMANIPULATOR TTY EXEC\n> T 5\nSP 0.00  EP 0.00  WP 0.00  SR 0.00\n"
       "X 0.00  Y 0.00  Z 0.00\n> ")
-HELLO = "\nDDP-116 READY ON THE EMULATOR.  TYPE A LINE: IT IS ECHOED.  \n>HI\n>"
+HELLO = "\nDDP-116 READY ON THE EMULATOR.  TYPE A LINE, THEN RETURN.   \n>HI\n>"
 
 
 def boot_transcript(tmp_path, *args):

@@ -12,7 +12,7 @@ def test_demo_program_boots_and_echoes(tmp_path, capsys):
     assert main(["boot", DEMO, "--speed", "max", "--keys", "abc\\nx y",
                  "--transcript", str(tr)]) == 0
     text = tr.read_text()
-    assert text == ("\nDDP-116 READY ON THE EMULATOR.  TYPE A LINE: IT IS ECHOED.  \n"
+    assert text == ("\nDDP-116 READY ON THE EMULATOR.  TYPE A LINE, THEN RETURN.   \n"
                     ">ABC\n>X Y\n>")
 
 
