@@ -351,6 +351,49 @@ class Geometry(NamedTuple):
 GEOMETRY = Geometry(L=24.0, M=24.0, N=9.0, MX0=0.0, MY0=0.0, MZ0=0.0, floor_z=-84.0)
 
 # ---------------------------------------------------------------------------------
+# Hand position control (report 3.3.4): the SP, EP grid, the arm's clearances from
+# which the pivot-constraint table is derived, and the obstacle bounds.  The
+# derivation is in docs/hardware.md ("Hand position control").
+# ---------------------------------------------------------------------------------
+
+#: SP and EP take every multiple of this many degrees inside their travel (3.3.4.2).
+GRID_STEP_DEG = 15.0
+
+
+class Clearance(NamedTuple):
+    """What the limbs must keep clear of (Figure 3-15 is lost; **choice**).  In the
+    arm's vertical plane, with the shoulder pivot at the origin: the motor platform
+    is a cylinder of ``platform_radius`` from ``platform_below`` under the pivot to
+    ``platform_above`` over it, the hoist tube a cylinder of ``tube_radius`` above
+    the platform.  Neither the forearm nor the hand (wrist pivot to fingertip,
+    N) may enter them.  The limbs' relative angles (the angle between two limbs)
+    must be at least ``min_limb_angle`` degrees."""
+
+    platform_radius: float
+    platform_below: float
+    platform_above: float
+    tube_radius: float
+    min_limb_angle: float
+    sample_step: float  # inches between the points tested along a limb
+
+
+CLEARANCE = Clearance(platform_radius=10.0, platform_below=4.0, platform_above=6.0,
+                      tube_radius=4.0, min_limb_angle=45.0, sample_step=0.5)
+
+#: Unit of the wrist-pivot limits in the constraint table: 1/128 revolution
+#: (2.8125 degrees), so that a limit fits a signed byte and is 64 LSB of a B2 word.
+WP_LIMIT_UNIT_REV = 1.0 / 128
+
+#: Obstacles (3.3.4.3): the table holds four (assumption 3); the effective bounds
+#: are the operator's enlarged by this margin on every side and on top (3.3.4.3.1
+#: item 4, "five to ten inches"): the motor platform's radius, so that the
+#: platform around the shoulder pivot clears an obstacle when the pivot does.
+MAX_OBSTACLES = 4
+OBSTACLE_MARGIN = CLEARANCE.platform_radius
+#: Path simulation (3.3.4.3.2): points at most this many inches apart.
+PATH_STEP = 1.0
+
+# ---------------------------------------------------------------------------------
 # Rest position (power-on and the reference position of tests): X Y Z at the origin
 # (mid travel), the limbs hanging straight down, the arm towards +X.
 # ---------------------------------------------------------------------------------

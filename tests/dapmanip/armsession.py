@@ -2,8 +2,8 @@
 
 ``ArmSession`` is a ``harness.Session`` whose machine has the GPI on '40 and a
 ServoPlant behind it (``tools.arm.attach_arm``), and whose library is the
-arithmetic and teletype library plus the installation tables and the manipulator
-I/O routines::
+arithmetic and teletype library plus the installation tables, the manipulator
+I/O routines and the hand position control (grid tables, hand.dap)::
 
     s = ArmSession(initial_counts=[...])
     s.put("FMV", words)                   # any library label (entry name)
@@ -28,7 +28,8 @@ from gpi_device import GPI  # noqa: E402
 from gpi_device.gpi import GPI_ADDRESS  # noqa: E402
 from tools.arm import attach_arm  # noqa: E402
 
-LIBS = harness.LIBRARY + ("tables/install.dap", "manip/manio.dap")
+LIBS = harness.LIBRARY + ("tables/install.dap", "manip/manio.dap", "tables/grid.dap",
+                          "manip/hand.dap")
 
 
 class MeteredPlant(ServoPlant):
@@ -78,6 +79,12 @@ class ArmSession(harness.Session):
 
     def get_signed(self, name: str, count: int = 1) -> list[int]:
         return [signed(w) for w in self.get(name, count)]
+
+    def common(self, pointer: str, count: int) -> list[int]:
+        """Signed words of a common work area reached through an (indexed) address
+        word of the program, e.g. ``common("GTTA", 375)``: the grid time table."""
+        base = self.get(pointer)[0] & 0o37777
+        return [signed(w) for w in self.machine.examine(base, count)]
 
     def idle(self, seconds: float) -> None:
         """Let machine time pass with the CPU in a ``JMP *`` loop at '70 (sector 0,

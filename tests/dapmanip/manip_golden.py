@@ -48,6 +48,10 @@ def _simple(entry, counts=None, puts=(), before=(), keys=None, ignore=(), limit_
 
 
 POSE_FMV = [("FMV", fmv_words(POSE_UNITS))]
+#: The hand position control cases: from POSE_COUNTS's arm, a goal 30 in to -X and
+#: 10 in up of its hand, the hand horizontal, the azimuth 45 degrees (GRID, HOPOUT).
+HAND_FHV = [("FHV", [C.inches_to_word(v) for v in (12.5, -20.0, -30.0)]
+             + [C.degrees_to_word(90), C.degrees_to_word(45)])]
 SMALL_FMV = [("FMV", fmv_words(SMALL_UNITS))]
 
 #: name -> function returning the cycles of the measured call
@@ -65,6 +69,9 @@ CASES = {
     "RATE small": _simple("RATE", puts=SMALL_FMV, before=("IMVR", "SETMAX"),
                           limit_s=30),
     "SAD pose": _simple("SAD", POSE_COUNTS, ignore=(3,)),
+    "GRID pose": _simple("GRID", POSE_COUNTS, puts=HAND_FHV, before=("CIHV",)),
+    "HOPOUT pose": _simple("HOPOUT", POSE_COUNTS, puts=HAND_FHV, before=("CIHV",),
+                           limit_s=60),
     "OCTOUT rest": _simple("OCTOUT", keys="1000\r1000\r1000\r404\r1000\r1000\r1000\r",
                            limit_s=30),
 }
