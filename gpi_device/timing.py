@@ -8,8 +8,8 @@ now" only when it has work for that tick.
 """
 from __future__ import annotations
 
-from fractions import Fraction
 import math
+from decimal import Decimal
 
 from manipulator_model import constants as _C
 
@@ -37,25 +37,43 @@ ADVANCE_PERIOD_US = 1_000.0
 
 
 class Timebase:
-    """Exact conversion between microseconds and the clock's half-cycles."""
+    """Exact conversion between microseconds and the clock's half-cycles, in integers.
+
+    A half-cycle is ``hn/hd`` microseconds exactly (the cycle time read as the decimal
+    it is written as: 1.72 us -> 43/50); a period is the exact binary value of the
+    float it is given as.  Every conversion is one integer division, rounding up:
+    these run on every tick of the logic, so no Fraction arithmetic here."""
 
     def __init__(self, clock):
         self.clock = clock
-        self.half_us = Fraction(repr(float(clock.cycle_us))) / 2
+        n, d = Decimal(repr(float(clock.cycle_us))).as_integer_ratio()
+        g = math.gcd(n, 2 * d)
+        self._hn, self._hd = n // g, 2 * d // g      # half-cycle = hn/hd us
+        self._ratios = {}
+
+    def _ratio(self, us):
+        r = self._ratios.get(us)
+        if r is None:
+            r = self._ratios[us] = (us if isinstance(us, int) else float(us)).as_integer_ratio()
+        return r
 
     def at_us(self, us) -> int:
         """First half-cycle at or after the instant ``us`` microseconds."""
-        return math.ceil(Fraction(us) / self.half_us)
+        n, d = self._ratio(us)
+        return -(-(n * self._hd) // (d * self._hn))
 
     def to_us(self, t: int) -> float:
-        return float(t * self.half_us)
+        return t * self._hn / self._hd
 
     def next_index(self, period_us, after: int | None = None) -> int:
         """Index k of the first tick k*period strictly after machine time ``after``."""
         t = self.clock.now if after is None else after
-        p = Fraction(period_us)
+        n, d = self._ratio(period_us)
         # tick k is at ceil(k*p/half) > t  <=>  k*p > t*half
-        return math.floor(t * self.half_us / p) + 1
+        return (t * self._hn * d) // (self._hd * n) + 1
 
     def tick_time(self, period_us, k: int, offset_us=0) -> int:
-        return self.at_us(Fraction(period_us) * k + Fraction(offset_us))
+        """Machine time of tick k (plus an offset): ceil((k*period + offset) / half)."""
+        pn, pd = self._ratio(period_us)
+        on, od = self._ratio(offset_us)
+        return -(-((k * pn * od + on * pd) * self._hd) // (pd * od * self._hn))
