@@ -61,6 +61,10 @@ class ControlLogic:
         self._sample()
         self._update_tracking()
         self._schedule_advance()
+        # the operator's own inputs to the plant (levers, hand switches, breaker)
+        # wake the logic's ticks again
+        if hasattr(plant, "on_disturb"):
+            plant.on_disturb = self._wake
 
     # --- time and the plant ----------------------------------------------------------
     def seconds(self) -> float:
@@ -77,24 +81,43 @@ class ControlLogic:
             self.plant.advance_to(self.clock.seconds(now))
         return self.clock.seconds(self._plant_t)
 
+    def _at_rest(self) -> bool:
+        """The plant says nothing in it can change until an input does (a plant
+        that cannot tell is taken as always moving)."""
+        return getattr(self.plant, "at_rest", False)
+
     def _schedule_advance(self):
-        if not self.advance_period_us:
+        if not self.advance_period_us or self._advance_ev is not None:
             return
         k = self.tb.next_index(self.advance_period_us)
         self._advance_ev = self.clock.at(self.tb.tick_time(self.advance_period_us, k),
                                          self._advance, "gpi plant advance")
 
     def _advance(self):
+        """One tick of the plant advance.  While the plant is at rest there is none:
+        its lines cannot change, so the ones latched at the last tick stay right, and
+        the next input (``_wake``) starts the ticks again at the next grid point --
+        the same instants as if they had run all along."""
         self._advance_ev = None
         self._sample()
+        if not self._at_rest():
+            self._schedule_advance()
+
+    def _wake(self):
+        """Something was handed to the plant: it may move, so the plant advance and
+        the tracking A/D (if on) tick again."""
         self._schedule_advance()
+        self._update_tracking()
 
     # --- what the logic sees of the plant --------------------------------------------
     def _sample(self):
         """Latch the null-detector lines (done in every event of the logic)."""
         self._sync()
-        self._lines = tuple((bool(a), bool(b)) for a, b in self.plant.null_lines())
-        return self._lines
+        lines = self.plant.null_lines()
+        if type(lines) is not tuple:        # a plant may hand out lists of numpy bools
+            lines = tuple((bool(a), bool(b)) for a, b in lines)
+        self._lines = lines
+        return lines
 
     def null_lines(self):
         """The error lines as an I/O instruction sees them.
@@ -122,6 +145,7 @@ class ControlLogic:
         t = self._sync()
         self.buffers[axis] = value
         self.plant.set_buffer(axis, value, t)
+        self._wake()
         for hook in self.buffer_hooks:
             hook(axis, old, value)
 
@@ -140,6 +164,7 @@ class ControlLogic:
         self.computer_control = False
         if was:
             self.plant.set_computer_control(False, t)
+            self._schedule_advance()
         self._clear_hand(t)
         self._update_tracking()
 
@@ -152,6 +177,7 @@ class ControlLogic:
             t = self._sync()
             self.computer_control = True
             self.plant.set_computer_control(True, t)
+            self._schedule_advance()
         self._update_tracking()
 
     def request_computer_control(self) -> None:
@@ -190,12 +216,14 @@ class ControlLogic:
             t = self._sync()
             self.hand = bits
             self.plant.set_hand(bits, t)
+            self._schedule_advance()
         return True
 
     def _clear_hand(self, t):
         if self.hand:
             self.hand = 0
             self.plant.set_hand(0, t)
+            self._schedule_advance()
 
     # --- hardware tracking A/D ------------------------------------------------------
     @property
@@ -213,15 +241,21 @@ class ControlLogic:
             self._track_ev = None
 
     def _track_tick(self):
+        """One count of the tracking A/D.  With the plant at rest and no error line
+        set it would count nothing until an input, so it stops ticking until
+        ``_wake`` (same instants: the ticks are phase-fixed)."""
         self._track_ev = None
         if not self.tracking:
             return
-        for axis, (above, below) in enumerate(self._sample()):
+        lines = self._sample()
+        for axis, (above, below) in enumerate(lines):
             v = self.buffers[axis]
             if above and v > 0:           # set point above position: count down
                 self.write_buffer(axis, v - 1)
             elif below and v < POSITION_MASK:   # set point below: count up
                 self.write_buffer(axis, v + 1)
+        if self._at_rest() and not any(a or b for a, b in lines):
+            return
         self._update_tracking()
 
     def shutdown(self):

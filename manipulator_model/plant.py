@@ -54,15 +54,18 @@ class ServoPlant:
                        dtype=float)
         if pos.shape != (C.N_AXES,):
             raise ValueError("initial_counts needs one value per axis")
-        self._pos = np.clip(pos, LO_COUNTS, HI_COUNTS)
-        self._vel = np.zeros(C.N_AXES)
+        # The state is kept per axis in lists of floats: a step works axis by axis
+        # and leaves an axis at rest alone (same IEEE arithmetic as vectors would).
+        pos = np.clip(pos, LO_COUNTS, HI_COUNTS)
+        self._pos = pos.tolist()
+        self._vel = [0.0] * C.N_AXES
         # The buffers start equal to the nearest count: no error at power-on.
-        self._buffer = np.clip(np.rint(self._pos), 0, C.MAX_COUNT)
-        u = self._buffer - self._pos
-        self._f1 = u.copy()
-        self._f2 = u.copy()
-        self._drive = np.zeros(C.N_AXES)
-        self._surge = np.zeros(C.N_AXES)
+        self._buffer = np.clip(np.rint(pos), 0, C.MAX_COUNT).tolist()
+        u = [b - q for b, q in zip(self._buffer, self._pos)]
+        self._f1 = list(u)
+        self._f2 = list(u)
+        self._drive = [0.0] * C.N_AXES
+        self._surge = [0.0] * C.N_AXES
         self._current = 0.0
         self._computer = bool(computer_control)
         self._hand_bits = 0
@@ -76,19 +79,21 @@ class ServoPlant:
         self._n = 0  # grid steps done: time = n * dt
         self._t_last = 0.0
         self._quiet = False
-        self._null = np.zeros((C.N_AXES, 2), dtype=bool)
-        self._update_null()
+        # called when an operator's input (lever, hand switch, breaker) may set a
+        # plant at rest moving again: the control logic's ticks start again
+        self.on_disturb = None
+        self._null = tuple((f > C.NULL_DEAD_ZONE, f < -C.NULL_DEAD_ZONE) for f in self._f2)
         # per-axis constants
-        self._vmax = RATE_COUNTS.copy()
-        self._lo = LO_COUNTS
-        self._hi = HI_COUNTS
-        self._prop = np.array([a.prop_band for a in C.AXIS_TABLE])
-        self._amp_db = np.array([a.amp_dead_band for a in C.AXIS_TABLE])
-        self._dz = np.array([a.dead_zone for a in C.AXIS_TABLE])
-        self._inv_prop = 1.0 / self._prop
-        self._emf_per_v = C.EMF_FEEDBACK / self._vmax
-        self._hi_sw = self._hi - _EPS
-        self._lo_sw = self._lo + _EPS
+        self._vmax = RATE_COUNTS.tolist()
+        self._lo = LO_COUNTS.tolist()
+        self._hi = HI_COUNTS.tolist()
+        self._amp_db = [a.amp_dead_band for a in C.AXIS_TABLE]
+        self._dz = [a.dead_zone for a in C.AXIS_TABLE]
+        self._inv_prop = [1.0 / a.prop_band for a in C.AXIS_TABLE]
+        self._emf_per_v = [C.EMF_FEEDBACK / v for v in self._vmax]
+        self._hi_sw = [h - _EPS for h in self._hi]
+        self._lo_sw = [lo + _EPS for lo in self._lo]
+        self._stick = [C.STICTION_SPEED * v for v in self._vmax]
         # exact discretisation factors
         tau = C.FILTER_TAU
         self._fa = math.exp(-self.dt / tau)
@@ -128,7 +133,7 @@ class ServoPlant:
         if not 0 <= c <= C.MAX_COUNT:
             raise ValueError(f"buffer value {counts} outside 0..{C.MAX_COUNT}")
         self.advance_to(t)
-        self._buffer[C.axis_index(axis)] = c
+        self._buffer[C.axis_index(axis)] = float(c)
         self._quiet = False
 
     def set_computer_control(self, on: bool, t: float) -> None:
@@ -141,15 +146,26 @@ class ServoPlant:
         self._hand_bits = int(bits) & C.HAND_WORD_MASK
         self._quiet = False
 
-    def null_lines(self) -> list[tuple[bool, bool]]:
-        return [(bool(a), bool(b)) for a, b in self._null]
+    def null_lines(self) -> tuple[tuple[bool, bool], ...]:
+        return self._null
 
     def pot_counts(self) -> list[float]:
-        return [float(p) for p in self._pos]
+        return list(self._pos)
 
     @property
     def breaker_tripped(self) -> bool:
         return self._tripped
+
+    @property
+    def at_rest(self) -> bool:
+        """Nothing in the plant can change until an input does: no step is taken
+        while it holds, and the null lines stay as they are."""
+        return self._quiet and self._still_quiet()
+
+    def _disturbed(self) -> None:
+        self._quiet = False
+        if self.on_disturb is not None:
+            self.on_disturb()
 
     # ------------------------------------------------------------- extensions
     def reset_breaker(self, t: float | None = None) -> None:
@@ -161,16 +177,16 @@ class ServoPlant:
         if not self._tripped:
             return
         self._tripped = False
-        self._surge[:] = 0.0
-        self._drive[:] = 0.0
-        self._quiet = False
+        self._surge[:] = [0.0] * C.N_AXES
+        self._drive[:] = [0.0] * C.N_AXES
+        self._disturbed()
 
     def set_lever(self, axis: int | str, value: float, t: float | None = None) -> None:
         """Move a panel rate lever at machine time t (default: the plant's time)."""
         if t is not None:
             self.advance_to(t)
         self.panel.set_lever(axis, value)
-        self._quiet = False
+        self._disturbed()
 
     def set_panel_hand(self, grip: int = 0, rotate: int = 0,
                        t: float | None = None) -> None:
@@ -179,7 +195,7 @@ class ServoPlant:
             self.advance_to(t)
         self.panel.set_grip(grip)
         self.panel.set_rotate(rotate)
-        self._quiet = False
+        self._disturbed()
 
     @staticmethod
     def rest_position() -> tuple[int, ...]:
@@ -199,6 +215,9 @@ class ServoPlant:
     def buffers(self) -> list[int]:
         return [int(b) for b in self._buffer]
 
+    def _pos_array(self) -> np.ndarray:
+        return np.array(self._pos)
+
     @property
     def current(self) -> float:
         """Motor supply current through the breaker, amperes (last step)."""
@@ -211,20 +230,20 @@ class ServoPlant:
     def filtered_error(self) -> list[float]:
         """Per axis the active filter's output (counts of error, set point minus
         position) that the null detector and the amplifier see."""
-        return [float(f) for f in self._f2]
+        return list(self._f2)
 
     def limit_switches(self) -> list[tuple[bool, bool]]:
         """Per axis (at lower limit, at upper limit)."""
-        return [(bool(lo), bool(hi)) for lo, hi in
-                zip(self._pos <= self._lo + _EPS, self._pos >= self._hi - _EPS)]
+        return [(p <= lo + _EPS, p >= hi - _EPS)
+                for p, lo, hi in zip(self._pos, self._lo, self._hi)]
 
     def units(self) -> np.ndarray:
         """Axis positions in engineering units (degrees / inches)."""
-        return counts_to_units(self._pos)
+        return counts_to_units(self._pos_array())
 
     def hand_variables(self) -> np.ndarray:
         """HX HY HZ (in), W R (deg) of the present position."""
-        return forward_counts(self._pos, n=self.hand_length)
+        return forward_counts(self._pos_array(), n=self.hand_length)
 
     def state(self) -> dict:
         """Snapshot of everything observable."""
@@ -234,10 +253,10 @@ class ServoPlant:
             "time": self.time,
             "counts": self.pot_counts(),
             "units": {a.name: float(units[a.index]) for a in C.AXIS_TABLE},
-            "velocity_counts": [float(v) for v in self._vel],
+            "velocity_counts": list(self._vel),
             "buffers": self.buffers,
-            "drive": [float(d) for d in self._drive],
-            "null_lines": self.null_lines(),
+            "drive": list(self._drive),
+            "null_lines": list(self.null_lines()),
             "error_status": self.error_status_word(),
             "hand": {k: float(v) for k, v in zip(("HX", "HY", "HZ", "W", "R"), hv)},
             "below_floor": bool(hv[2] < C.GEOMETRY.floor_z),
@@ -284,8 +303,8 @@ class ServoPlant:
     def _write_row(self) -> bool:
         """Write a row if anything changed since the last one (so the file holds only
         the motion, however long the arm stands still); True if written."""
-        units = counts_to_units(self._pos)
-        hv = forward_counts(self._pos, n=self.hand_length)
+        units = counts_to_units(self._pos_array())
+        hv = forward_counts(self._pos_array(), n=self.hand_length)
         row = ([f"{self.time:.6f}"] + [f"{p:.4f}" for p in self._pos]
                + [f"{u:.4f}" for u in units] + [str(int(b)) for b in self._buffer]
                + [f"{h:.4f}" for h in hv]
@@ -303,11 +322,6 @@ class ServoPlant:
             raise ValueError(f"time went backwards: {t} < {self._t_last}")
         self._t_last = t
 
-    def _update_null(self) -> None:
-        dz = C.NULL_DEAD_ZONE if not hasattr(self, "_dz") else self._dz
-        self._null[:, 0] = self._f2 > dz
-        self._null[:, 1] = self._f2 < -dz
-
     def _hand_dirs(self) -> tuple[int, int]:
         if self._tripped:
             return 0, 0
@@ -318,19 +332,24 @@ class ServoPlant:
             return g, r
         return self.panel.grip, self.panel.rotate
 
-    def _drive_now(self, f: np.ndarray) -> np.ndarray:
+    def _drive_of(self, i: int, f: float, levers) -> float:
+        """The amplifier's output for axis i with filter output f (and the limits)."""
         if self._tripped:
-            return np.zeros(C.N_AXES)
+            return 0.0
         if self._computer:
-            d = f * self._inv_prop - self._vel * self._emf_per_v
-            np.minimum(np.maximum(d, -1.0, out=d), 1.0, out=d)
-            d *= np.abs(f) >= self._amp_db  # dead band: SCRs not fired
+            d = f * self._inv_prop[i] - self._vel[i] * self._emf_per_v[i]
+            d = d if d >= -1.0 else -1.0
+            d = d if d <= 1.0 else 1.0
+            d *= 1.0 if abs(f) >= self._amp_db[i] else 0.0   # dead band: SCRs not fired
         else:
-            lv = self.panel.levers
-            d = np.minimum(np.maximum(lv, -1.0), 1.0)
-            d *= np.abs(lv) >= C.LEVER_DEAD_BAND
+            lv = levers[i]
+            d = lv if lv >= -1.0 else -1.0
+            d = d if d <= 1.0 else 1.0
+            d *= 1.0 if abs(lv) >= C.LEVER_DEAD_BAND else 0.0
         # limit switches in series with the motor: block motion out of range only
-        d *= ~(((self._pos >= self._hi_sw) & (d > 0)) | ((self._pos <= self._lo_sw) & (d < 0)))
+        p = self._pos[i]
+        if (p >= self._hi_sw[i] and d > 0) or (p <= self._lo_sw[i] and d < 0):
+            d *= 0.0
         return d
 
     def _still_quiet(self) -> bool:
@@ -343,40 +362,72 @@ class ServoPlant:
         return True
 
     def _step(self) -> None:
+        """One grid step of dt.  An axis whose filter has settled on its bridge
+        error, with no speed, surge or drive, and whose amplifier gives no drive,
+        is left as it is: the full update would give it back unchanged."""
         dt = self.dt
-        # bridge and active filter (exact update for a constant input over dt)
-        u = self._buffer - self._pos
-        f1, f2 = self._f1, self._f2
-        f2n = u + (f2 - u) * self._fa + (f1 - u) * self._fb
-        f1n = u + (f1 - u) * self._fa
-        self._f1, self._f2 = f1n, f2n
-        # amplifier and limit switches
-        d = self._drive_now(f2n)
-        # breaker: running current plus turn-on surges
+        fa, fb = self._fa, self._fb
+        pos, vel, buf = self._pos, self._vel, self._buffer
+        F1, F2, drive, surge = self._f1, self._f2, self._drive, self._surge
+        levers = None if self._computer else self.panel.levers.tolist()
         br = C.BREAKER
-        prev = self._drive
-        ad = np.abs(d)
-        rise = np.where(d * prev < 0.0, ad, np.maximum(ad - np.abs(prev), 0.0))
-        self._surge = self._surge * self._sa + br.surge_amps * rise
-        self._current = float((br.run_amps * ad + self._surge).sum())
+        sa, samps, run_amps = self._sa, br.surge_amps, br.run_amps
+        moving = []
+        amps = [0.0] * C.N_AXES
+        for i in range(C.N_AXES):
+            # bridge and active filter (exact update for a constant input over dt)
+            u = buf[i] - pos[i]
+            f1, f2 = F1[i], F2[i]
+            if f1 == u and f2 == u and vel[i] == 0.0 and surge[i] == 0.0 \
+                    and drive[i] == 0.0 and self._drive_of(i, u, levers) == 0.0:
+                continue
+            f2 = u + (f2 - u) * fa + (f1 - u) * fb
+            F1[i] = u + (f1 - u) * fa
+            F2[i] = f2
+            # amplifier and limit switches
+            d = self._drive_of(i, f2, levers)
+            # breaker: running current plus turn-on surges
+            prev = drive[i]
+            ad = abs(d)
+            if d * prev < 0.0:
+                rise = ad
+            else:
+                rise = ad - abs(prev)
+                rise = rise if rise >= 0.0 else 0.0
+            surge[i] = surge[i] * sa + samps * rise
+            amps[i] = run_amps * ad + surge[i]
+            drive[i] = d
+            moving.append(i)
+        self._current = sum(amps)
         if self._current > br.trip_amps and not self._tripped:
             self._tripped = True
             self.trip_time = (self._n + 1) * dt
             self.trip_count += 1
-            d = np.zeros(C.N_AXES)
-        self._drive = d
-        # motor: first-order speed response, exact position integral
-        vt = d * self._vmax
-        dv = self._vel - vt
-        self._pos = self._pos + vt * dt + dv * self._mb
-        self._vel = vt + dv * self._ma
-        # the limb stops at the end of travel
-        over = self._pos > self._hi
-        under = self._pos < self._lo
-        if over.any() or under.any():
-            self._pos = np.clip(self._pos, self._lo, self._hi)
-            self._vel[over & (self._vel > 0)] = 0.0
-            self._vel[under & (self._vel < 0)] = 0.0
+            for i in moving:
+                drive[i] = 0.0
+        ma, mb = self._ma, self._mb
+        dz = self._dz
+        for i in moving:
+            # motor: first-order speed response, exact position integral
+            d = drive[i]
+            vt = d * self._vmax[i]
+            dv = vel[i] - vt
+            p = pos[i] + vt * dt + dv * mb
+            v = vt + dv * ma
+            # the limb stops at the end of travel
+            if p > self._hi[i]:
+                p = self._hi[i]
+                if v > 0:
+                    v = 0.0
+            elif p < self._lo[i]:
+                p = self._lo[i]
+                if v < 0:
+                    v = 0.0
+            # stiction: an unpowered motor that has slowed to a crawl stops dead
+            if d == 0.0 and abs(v) < self._stick[i]:
+                v = 0.0
+            pos[i] = p
+            vel[i] = v
         # hand relay motors (open loop, fixed speed)
         g, r = self._hand_dirs()
         self._grip_dir, self._rot_dir = g, r
@@ -384,19 +435,24 @@ class ServoPlant:
             self.grip = min(C.HAND.grip_max, max(0.0, self.grip + g * C.HAND.grip_rate * dt))
         if r:
             self.rotation += r * C.HAND.rotation_rate * dt
-        # stiction: an unpowered motor that has slowed to a crawl stops dead
-        self._vel[(d == 0.0) & (np.abs(self._vel) < C.STICTION_SPEED * self._vmax)] = 0.0
-        self._update_null()
+        if moving:
+            self._null = tuple((f > z, f < -z) for f, z in zip(F2, dz))
         # at rest?  settle tiny residues so that rest is exactly rest
         self._quiet = False
-        if d.any() or self._vel.any() or r:
+        if r or any(drive) or any(vel):
             return
-        self._surge[self._surge < _EPS] = 0.0
-        u = self._buffer - self._pos
-        settled = (np.abs(self._f1 - u) < _EPS) & (np.abs(self._f2 - u) < _EPS)
-        self._f1 = np.where(settled, u, self._f1)
-        self._f2 = np.where(settled, u, self._f2)
+        for i in range(C.N_AXES):
+            if surge[i] < _EPS:
+                surge[i] = 0.0
+        settled = True
+        for i in range(C.N_AXES):
+            u = buf[i] - pos[i]
+            if abs(F1[i] - u) < _EPS and abs(F2[i] - u) < _EPS:
+                F1[i] = F2[i] = u
+            else:
+                settled = False
         grip_stuck = (g == 0) or (g > 0 and self.grip >= C.HAND.grip_max) or \
                      (g < 0 and self.grip <= 0.0)
-        self._quiet = bool(settled.all() and not self._surge.any() and grip_stuck
-                           and not self._drive_now(self._f2).any())
+        self._quiet = bool(settled and not any(surge) and grip_stuck
+                           and not any(self._drive_of(i, F2[i], levers)
+                                       for i in range(C.N_AXES)))

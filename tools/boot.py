@@ -336,6 +336,8 @@ class Setup:
         if self.transcript:
             self.transcript.close()
         if self.plant is not None and self.trajectory:
+            from tools.arm import sync
+            sync(self.machine, self.gpi)      # the rows up to the machine's last instant
             self.plant.stop_recording()
 
 

@@ -63,7 +63,7 @@ def test_rest_position_is_constant():
     p = ServoPlant()
     assert p.rest_position() == ServoPlant.rest_position() == C.REST_COUNTS
     assert p.pot_counts() == [float(c) for c in C.REST_COUNTS]
-    assert p.null_lines() == [(False, False)] * 7
+    assert list(p.null_lines()) == [(False, False)] * 7
     assert not p.breaker_tripped
 
 
