@@ -43,6 +43,9 @@ class Clock:
         self._queue: list[Event] = []
         self._seq = itertools.count()
         self.next_time = NEVER
+        # Counts every scheduling, cancelling and dispatching: the CPU's wait-loop
+        # skip needs to know that nothing happened between two turns of a loop.
+        self.changes = 0
         # Called with the new due time when an event earlier than every pending one
         # is scheduled; the CPU uses it to stop its inner loop in time.
         self.wake = lambda t: None
@@ -62,6 +65,7 @@ class Clock:
     # --- scheduling ---------------------------------------------------------------
     def at(self, time: int, callback, name: str = "") -> Event:
         ev = Event(max(time, self.now), next(self._seq), callback, name)
+        self.changes += 1
         heapq.heappush(self._queue, ev)
         if ev.time < self.next_time:
             self.next_time = ev.time
@@ -74,6 +78,7 @@ class Clock:
     def cancel(self, ev: Event | None) -> None:
         if ev is not None and ev.alive:
             ev.alive = False
+            self.changes += 1
             self._prune()
 
     def _prune(self):
@@ -94,6 +99,7 @@ class Clock:
             ev = heapq.heappop(q)
             if ev.alive:
                 ev.alive = False
+                self.changes += 1
                 self.now = ev.time
                 ev.callback()
         self.now = current

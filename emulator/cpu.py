@@ -45,6 +45,11 @@ _MR_BODIES = {
     "DSB": ("", "dpadd(ea, -1)"),
 }
 _DP_OF = {"LDA": "DLD", "STA": "DST", "ADD": "DAD", "SUB": "DSB"}
+# IRS with a direct address: a counted delay loop "IRS COUNT / JMP *-1" behind it is
+# run to its exit (or to the next event) in one step by count_loop()
+_IRS_LOOP_BODY = ("P", "v = (M[ea] + 1) & 0xFFFF\nWRITE(v)\nif not v:\n    P = (P + 1) & pmask\n"
+                       "elif skip_ok and M[P] & 0o176000 == 0o002000:\n"
+                       "    return count_loop(ea, v, COST)")
 
 _EA_PREFIX = {
     "z": "ea = addr",                                   # direct, sector 0
@@ -70,7 +75,8 @@ def _expand_write(line: str) -> str:
 
 
 def _mr_factory_source(op: str, mode: str, cost: int) -> str:
-    names, body = _MR_BODIES[op]
+    names, body = _IRS_LOOP_BODY if (op, mode) in (("IRS", "z"), ("IRS", "c")) else _MR_BODIES[op]
+    body = body.replace("COST", str(cost))
     body = "\n".join(_expand_write(ln) for ln in body.split("\n"))
     nl = sorted(set(names.split()) | {"P"} if "P_at" in body else set(names.split()))
     lines = [f"def mk_{op}_{mode}(w, addr):", "    def h():"]
@@ -106,6 +112,12 @@ def build(cfg, M, bus, clock, devtab, ic):
     xmask = pmask & 0o37777
     tables = {}
     T = None
+    jmp_cost = ISA.FETCH + ISA.MR[0o01][1]
+    fx = 0                  # I/O that acts on a device (OCP, INA/OTA taken, SMK, OTK)
+    loop_seen = -1          # count_loop: the IRS of a delay loop seen once this run
+    # wait_loop: the I/O that did not skip (wl_hit), and the state after the last time
+    wl_hit = -1; wl_p = -1; wl_st = None; wl_snap = None; wl_cyc = 0; wl_ic = 0
+    wl_gen = None; wl_cool = 0; wl_wait = 0
 
     # ---------------------------------------------------------------- addressing
     def EA(w):
@@ -500,15 +512,18 @@ def build(cfg, M, bus, clock, devtab, ic):
 
         The loop alternates I/O (cost) and JMP (2); nothing it tests can change
         before the next event, so time advances to the first instruction boundary
-        at or after ``stop`` exactly as if every iteration had run."""
-        nonlocal P
+        at or after ``stop`` exactly as if every iteration had run.  Any other loop
+        behind the I/O is looked at by wait_loop() (the inner loop stops for it)."""
+        nonlocal P, wl_hit, wl_wait, stop
         if not skip_ok:
             return cost
         w2 = M[P]
-        if w2 & 0o176000 != 0o002000:
-            return cost
         tgt = (w2 & 0o777) | ((P & 0o77000) if w2 & 0o1000 else 0)
-        if tgt != ((P - 1) & pmask):
+        if w2 & 0o176000 != 0o002000 or tgt != ((P - 1) & pmask):
+            if wl_wait:
+                wl_wait -= 1
+            else:
+                wl_hit = (P - 1) & pmask; stop = 0
             return cost
         span = stop - cyc
         period = cost + 2
@@ -524,9 +539,75 @@ def build(cfg, M, bus, clock, devtab, ic):
         ic[0] += 2 * k - 1
         return k * period
 
+    def wait_loop(horizon):
+        """A wait loop of any shape: the I/O at ``wl_hit`` did not skip.  If the whole
+        machine state (registers, interrupt state, all of memory) is the same as after
+        the previous time that I/O did not skip, and nothing happened meanwhile (no
+        event scheduled, dispatched or cancelled, no I/O that acts), every further
+        turn of the loop is the same turn: whole turns are skipped up to ``horizon``
+        (the next event or the run's limit), and the loop runs on from there."""
+        nonlocal cyc, wl_hit, wl_p, wl_st, wl_snap, wl_cyc, wl_ic, wl_gen, wl_cool, wl_wait
+        here = wl_hit
+        wl_hit = -1
+        st = (P, A, B, C, SC, PI, enb, mask, SS, EXT, DP, ext_off, start_req, start_held)
+        gen = (clock.changes, fx)
+        if here == wl_p:
+            if st == wl_st and gen == wl_gen and M == wl_snap:
+                period = cyc - wl_cyc
+                k = (horizon - cyc) // period
+                if k > 0:
+                    cyc += k * period
+                    ic[0] += k * (ic[0] - wl_ic)
+                wl_cool = 0
+                wl_cyc = cyc; wl_ic = ic[0]
+                return
+            wl_cool = min(2 * wl_cool + 1, 255)   # not a fixed loop: look less often
+            wl_wait = wl_cool
+        wl_p = here; wl_st = st; wl_gen = gen; wl_snap = M[:]; wl_cyc = cyc; wl_ic = ic[0]
+
+    def count_loop(ea, v, cost):
+        """IRS COUNT / JMP *-1 (the JMP direct, back to the IRS): a counted delay loop,
+        run in one step to its exit or to the first instruction boundary at or after
+        ``stop`` (an event or the run's limit) -- the counter, P, the time and the
+        instruction count are what they would be there had every turn run.  Taken
+        from the loop's second turn in a run, so a breakpoint on it is still hit."""
+        nonlocal P, loop_seen
+        a = (P - 1) & pmask
+        w2 = M[P]
+        if ext_off or (big and not EXT and not w2 & 0o1000):
+            return cost
+        tgt = (w2 & 0o777) | ((P & 0o77000) if w2 & 0o1000 else 0)
+        if tgt != a or ea == a or ea == P or not ea & 0o37760:
+            return cost
+        if loop_seen != a:
+            loop_seen = a
+            return cost
+        span = stop - cyc
+        if span <= cost:
+            return cost
+        period = cost + jmp_cost
+        n = 0x10000 - v                     # IRSs still to come; the last one skips
+        if period * n < span:               # the loop ends before the event
+            M[ea] = 0
+            P = (P + 1) & pmask
+            ic[0] += 2 * n
+            return period * n + cost
+        j = -(-(span - cost) // period)     # next boundary before the JMP
+        m = -(-span // period)              # next boundary before the IRS
+        if cost + period * j < period * m:
+            M[ea] = (v + j) & 0xFFFF
+            ic[0] += 2 * j
+            return cost + period * j
+        M[ea] = (v + m - 1) & 0xFFFF
+        P = a
+        ic[0] += 2 * m - 1
+        return period * m
+
     def mk_ocp(fn, dev):
         def h():
+            nonlocal fx
             clock.now = cyc + 4
+            fx += 1
             devtab[dev].ocp(fn, dev)
             return 4
         return h
@@ -543,11 +624,12 @@ def build(cfg, M, bus, clock, devtab, ic):
 
     def mk_ina(fn, dev, clear):
         def h():
-            nonlocal A, P
+            nonlocal A, P, fx
             clock.now = cyc + 4
             v = devtab[dev].ina(fn, dev)
             if v is None:
                 return idle(4)
+            fx += 1
             A = (v if clear else (A | v)) & 0xFFFF
             P = (P + 1) & pmask
             return 4
@@ -555,21 +637,23 @@ def build(cfg, M, bus, clock, devtab, ic):
 
     def mk_ota(fn, dev):
         def h():
-            nonlocal P
+            nonlocal P, fx
             clock.now = cyc + 4
             if devtab[dev].ota(fn, dev, A):
+                fx += 1
                 P = (P + 1) & pmask
                 return 4
             return idle(4)
         return h
 
     def smk():
-        nonlocal mask, stop
-        mask = A; stop = 0      # a newly unmasked request may be taken at once
+        nonlocal mask, stop, fx
+        mask = A; stop = 0; fx += 1      # a newly unmasked request may be taken at once
         return 4
 
     def otk():
-        nonlocal C, DP, SC, EXT, ext_off, jkeep
+        nonlocal C, DP, SC, EXT, ext_off, jkeep, fx
+        fx += 1
         C = A >> 15
         DP = bool(A & 0x4000)
         if model.has_ext:
@@ -705,8 +789,9 @@ def build(cfg, M, bus, clock, devtab, ic):
 
     def run(limit, bps=(), tracer=None, max_instr=None):
         """Run until HLT, a stop, a breakpoint or machine time ``limit``."""
-        nonlocal halted, reason, stop, enb, PI, cyc, start_held
+        nonlocal halted, reason, stop, enb, PI, cyc, start_held, loop_seen, wl_p, wl_hit
         halted = False; reason = ""
+        loop_seen = wl_p = wl_hit = -1    # loops are skipped once seen whole in this run
         if T is None:
             retable()
         slow = bool(bps) or tracer is not None
@@ -740,6 +825,8 @@ def build(cfg, M, bus, clock, devtab, ic):
                 stop = min(cyc + 1, limit)
             else:
                 stop = min(limit, clock.next_time)
+                if wl_hit >= 0:
+                    wait_loop(stop)
             if slow:
                 inner_slow(bps, tracer, first)
                 if halted and reason.startswith("breakpoint"):
