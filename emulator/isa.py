@@ -4,14 +4,21 @@ Sources: ../shared/research/series16-isa.md (sections 3-12, timing 11.2/11.4).  
 are in half-cycles and *exclude* the fetch (2 half-cycles, charged for every
 instruction) and indirect levels (2 each); they are the AW emulator's model, which
 matches the DDP-116 figures of the 1967 report (ADD 3.4 us, MPY 9.5 us, DIV ~17 us).
+Every cost the CPU charges comes from here (emulator/core.py, tools/gen_core.py).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 FETCH = 2          # half-cycles for the instruction fetch
 INDIRECT = 2       # half-cycles per indirect level
-INTERRUPT = 6      # forced JST* '63, no fetch (3 cycles)
+INTERRUPT = 6      # forced JST* '63, no fetch (3 cycles), its indirect level included
+OPERATE_EXTRA = 0  # generic A (operate) codes: the fetch cycle only
+TWO_PASS = 1       # TCA and the 516 gate codes that pass the adder twice: half a cycle more
+SKIP_EXTRA = 0     # skips: the fetch cycle only
+SHIFT_EXTRA = 0    # shifts: the fetch cycle ...
+SHIFT_PER_PLACE = 1  # ... and half a cycle per place
+NRM_PER_PLACE = 1  # NRM: half a cycle per normalising shift
 
 # --- memory-reference instructions: opcode field (bits 3-6) -> (mnemonic, extra) -----
 MR = {
@@ -82,15 +89,12 @@ SHIFTS = {
     0o17: ("ALS/R", False, True, True, True),
 }
 
-# --- skips: bits 8-16 select tests, bit 7 ('1000) reverses ---------------------------
-SKIP_TESTS = (  # mask, meaning of the "set" condition
-    (0o400, "A minus"), (0o200, "parity error"), (0o100, "A odd"), (0o040, "A nonzero"),
-    (0o020, "SS1"), (0o010, "SS2"), (0o004, "SS3"), (0o002, "SS4"), (0o001, "C set"),
-)
+# --- skips: bits 8-16 select tests ('400 A minus, '200 parity error, '100 A odd, '040 A
+# nonzero, '020-'002 SS1-SS4, '001 C set), bit 7 ('1000) reverses ------------------------
 SENSE_SWITCH_BITS = {1: 0o20, 2: 0o10, 3: 0o04, 4: 0o02}
 
 IO_OPS = {0o030000: "OCP", 0o070000: "SKS", 0o130000: "INA", 0o170000: "OTA"}
-IO_EXTRA = 2
+IO_EXTRA = 2       # OCP SKS INA OTA SMK OTK: two cycles
 
 # Mnemonics the DDP-116 lacked (DAP-16 Mod 2 CF1 table cut-off, note section 12.2).
 NOT_ON_116 = frozenset({"STX", "LDX", "CAR", "CAL", "ICL", "ICR", "ICA",
@@ -108,7 +112,6 @@ class Model:
     protect_keyin: bool = False     # stores to '1-'17 ignored
     div_extra: int = 19             # half-cycles beyond fetch+operand
     has_rtc: bool = False
-    notes: tuple = field(default=())
 
 
 MODELS = {

@@ -1,0 +1,2608 @@
+"""The Series 16 processor core: registers, decoding and every instruction's handler.
+
+Why it is built this way: a Python emulator reaches millions of instructions per
+second only if the hot loop is a few bytecodes long.  The register file therefore
+lives in closure cells of one builder function, ``build``; every one of the 65,536
+possible instruction words is decoded once, on first use, into a small handler, and
+the loop is just "fetch, look up, call, add the cost" until the next scheduled
+device event.  Each handler returns its cost in half-cycles, all from
+``emulator/isa.py`` (the constants below; handlers take theirs as a default
+argument, the fastest name Python looks up).
+
+The memory-reference handlers, one per instruction and addressing mode, are the
+part between the GENERATED markers: written by ``tools/gen_core.py`` (run
+``python3 -m tools.gen_core`` after changing it or isa.py's costs; a test checks
+the file is up to date).  Everything else here is written by hand.
+
+Semantics follow ../shared/research/series16-isa.md; the points where the sources
+disagree are decided in docs/emulator.md (one place), and marked "choice" below.
+``emulator/cpu.py`` wraps the core in the ``CPU`` class.
+"""
+from __future__ import annotations
+
+from . import isa as ISA
+
+INDIRECT = ISA.INDIRECT                      # per indirect level
+IO_COST = ISA.FETCH + ISA.IO_EXTRA           # OCP SKS INA OTA SMK OTK
+SKIP_COST = ISA.FETCH + ISA.SKIP_EXTRA
+OPR_COST = ISA.FETCH + ISA.OPERATE_EXTRA
+JMP_COST = ISA.FETCH + ISA.MR[0o01][1]
+B_COST = {name: ISA.FETCH + extra for name, extra in ISA.GENERIC_B.values()}
+
+def build(cfg, M, bus, clock, devtab, ic):
+    model = cfg.model
+    A = 0; B = 0; P = 0; C = 0; SC = 0
+    cyc = 0                 # machine time in half-cycles (mirrored into clock.now)
+    stop = 0                # the inner loop runs while cyc < stop
+    PI = False; enb = 0; mask = 0
+    EXT = False; ext_off = False; pme = False; DP = False
+    SS = 0                  # sense switches as skip-test bits ('20 SS1 .. '02 SS4)
+    halted = True; reason = ""; start_held = False; start_release = 0
+    start_req = False       # START pressed while running: latched until taken (choice)
+    unprot = not cfg.protect_keyin
+    skip_ok = cfg.idle_skip
+    size = len(M); pmask = size - 1
+    jkeep = 0o140000
+    big = size > 0o40000
+    xmask = pmask & 0o37777
+    tables = {}
+    T = None
+    fx = 0                  # I/O that acts on a device (OCP, INA/OTA taken, SMK, OTK)
+    loop_seen = -1          # count_loop: the IRS of a delay loop seen once this run
+    # wait_loop: the I/O that did not skip (wl_hit), and the state after the last time
+    wl_hit = -1; wl_p = -1; wl_st = None; wl_snap = None; wl_cyc = 0; wl_ic = 0
+    wl_gen = None; wl_cool = 0; wl_wait = 0
+
+    # ---------------------------------------------------------------- addressing
+    def EA(w):
+        """Effective address and the extra half-cycles of its indirect levels."""
+        n = 0
+        y = w & 0o777
+        if w & 0o1000:
+            y |= (P - 1) & 0o77000
+        if EXT:
+            f = w & 0x8000
+            while f:
+                y = M[y & pmask]; n += INDIRECT
+                f = y & 0x8000
+                y &= 0o77777
+                if n > 2000:
+                    return loop_stop(y, n)
+            if w & 0x4000:
+                y = (y + M[0]) & 0o77777
+            return y & pmask, n
+        if big:
+            y |= (P - 1) & 0o40000
+        if w & 0x4000:
+            y = (y & 0o40000) | ((y + M[0]) & 0o37777)
+        f = w & 0x8000
+        while f:
+            iw = M[y & pmask]; n += INDIRECT
+            y = (y & 0o40000) | ((iw + (M[0] if iw & 0x4000 else 0)) & 0o37777)
+            f = iw & 0x8000
+            if n > 2000:
+                return loop_stop(y, n)
+        return y & pmask, n
+
+    def write_low(ea, v):
+        """A store, taking care of the addresses whose low 14 bits are below '20:
+        X, the key-in loader, and in a 32K machine in non-extended mode the X
+        location of the upper bank.  Hot paths inline the common case."""
+        if ea & 0o37760:
+            M[ea] = v
+        elif ea == 0:
+            M[0] = v
+        elif ea < 16:
+            if unprot:
+                M[ea] = v
+        else:
+            M[ea] = v
+            if ea == 0o40000 and not EXT:
+                M[0] = v           # X shadows location 0 of the bank (SIMH, AW)
+
+    def loop_stop(y, n):
+        nonlocal halted, reason, stop
+        halted = True; stop = 0
+        reason = f"indirect address loop at {(P - 1) & pmask:06o}"
+        return y & pmask, n
+
+    # ------------------------------------------------------------ arithmetic aids
+    def divide(m):
+        nonlocal A, B, C, SC
+        a = A - ((A & 0x8000) << 1)
+        dividend = a * 32768 + (B & 0x7FFF)
+        d = m - ((m & 0x8000) << 1)
+        extra = model.div_extra + (1 if (dividend < 0 and not cfg.div_fixed) else 0)
+        if d == 0:
+            C = 1
+            return extra
+        q = abs(dividend) // abs(d)
+        if (dividend < 0) != (d < 0):
+            q = -q
+        if q >= 32768 or q < -32767:     # choice: hardware rule, -32768 overflows
+            C = 1
+            return extra
+        r = dividend - q * d
+        A = q & 0xFFFF; B = r & 0xFFFF; C = 0
+        SC = B & 0o77           # the hardware's E register ends holding B
+        return extra
+
+    def dpadd(ea, sign):
+        nonlocal A, B, C, SC
+        SC = A & 0o77
+        hi = M[ea & ~1]; lo = M[ea | 1]
+        x = ((hi - ((hi & 0x8000) << 1)) << 15) | (lo & 0x7FFF)
+        acc = ((A - ((A & 0x8000) << 1)) << 15) | (B & 0x7FFF)
+        r = acc + sign * x
+        C = 1 if (r >= (1 << 30) or r < -(1 << 30)) else 0
+        A = (r >> 15) & 0xFFFF; B = r & 0x7FFF
+
+    # --- BEGIN GENERATED by tools/gen_core.py (python3 -m tools.gen_core); do not edit
+    def mk_JMP_z(w, addr):
+        def h():
+            nonlocal P
+            P_at = P - 1
+            ea = addr
+            P = ea
+            if ea == P_at and skip_ok:
+                span = stop - cyc
+                if span > 2:
+                    ic[0] += span // 2
+                    return -(-span // 2) * 2
+            return 2
+        return h
+
+    def mk_JMP_c(w, addr):
+        def h():
+            nonlocal P
+            P_at = P - 1
+            ea = ((P - 1) & 0o77000) | addr
+            P = ea
+            if ea == P_at and skip_ok:
+                span = stop - cyc
+                if span > 2:
+                    ic[0] += span // 2
+                    return -(-span // 2) * 2
+            return 2
+        return h
+
+    def mk_JMP_xz(w, addr):
+        def h():
+            nonlocal P
+            P_at = P - 1
+            ea = (addr + M[0]) & xmask
+            P = ea
+            if ea == P_at and skip_ok:
+                span = stop - cyc
+                if span > 2:
+                    ic[0] += span // 2
+                    return -(-span // 2) * 2
+            return 2
+        return h
+
+    def mk_JMP_xc(w, addr):
+        def h():
+            nonlocal P
+            P_at = P - 1
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            P = ea
+            if ea == P_at and skip_ok:
+                span = stop - cyc
+                if span > 2:
+                    ic[0] += span // 2
+                    return -(-span // 2) * 2
+            return 2
+        return h
+
+    def mk_JMP_iz(w, addr):
+        def h():
+            nonlocal P
+            P_at = P - 1
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            P = ea
+            if ea == P_at and skip_ok:
+                span = stop - cyc
+                if span > 2:
+                    ic[0] += span // 2
+                    return -(-span // 2) * 2
+            return 2 + n
+        return h
+
+    def mk_JMP_ic(w, addr):
+        def h():
+            nonlocal P
+            P_at = P - 1
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            P = ea
+            if ea == P_at and skip_ok:
+                span = stop - cyc
+                if span > 2:
+                    ic[0] += span // 2
+                    return -(-span // 2) * 2
+            return 2 + n
+        return h
+
+    def mk_JMP_g(w, addr):
+        def h():
+            nonlocal P
+            P_at = P - 1
+            ea, n = EA(w)
+            P = ea
+            if ea == P_at and skip_ok:
+                span = stop - cyc
+                if span > 2:
+                    ic[0] += span // 2
+                    return -(-span // 2) * 2
+            return 2 + n
+        return h
+
+    def mk_LDA_z(w, addr):
+        def h():
+            nonlocal A
+            ea = addr
+            A = M[ea]
+            return 4
+        return h
+
+    def mk_LDA_c(w, addr):
+        def h():
+            nonlocal A
+            ea = ((P - 1) & 0o77000) | addr
+            A = M[ea]
+            return 4
+        return h
+
+    def mk_LDA_xz(w, addr):
+        def h():
+            nonlocal A
+            ea = (addr + M[0]) & xmask
+            A = M[ea]
+            return 4
+        return h
+
+    def mk_LDA_xc(w, addr):
+        def h():
+            nonlocal A
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            A = M[ea]
+            return 4
+        return h
+
+    def mk_LDA_iz(w, addr):
+        def h():
+            nonlocal A
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            A = M[ea]
+            return 4 + n
+        return h
+
+    def mk_LDA_ic(w, addr):
+        def h():
+            nonlocal A
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            A = M[ea]
+            return 4 + n
+        return h
+
+    def mk_LDA_g(w, addr):
+        def h():
+            nonlocal A
+            ea, n = EA(w)
+            A = M[ea]
+            return 4 + n
+        return h
+
+    def mk_DLD_z(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = addr
+            SC = A & 0o77
+            A = M[ea & ~1]
+            B = M[ea | 1]
+            return 6
+        return h
+
+    def mk_DLD_c(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = ((P - 1) & 0o77000) | addr
+            SC = A & 0o77
+            A = M[ea & ~1]
+            B = M[ea | 1]
+            return 6
+        return h
+
+    def mk_DLD_xz(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = (addr + M[0]) & xmask
+            SC = A & 0o77
+            A = M[ea & ~1]
+            B = M[ea | 1]
+            return 6
+        return h
+
+    def mk_DLD_xc(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            SC = A & 0o77
+            A = M[ea & ~1]
+            B = M[ea | 1]
+            return 6
+        return h
+
+    def mk_DLD_iz(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            SC = A & 0o77
+            A = M[ea & ~1]
+            B = M[ea | 1]
+            return 6 + n
+        return h
+
+    def mk_DLD_ic(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            SC = A & 0o77
+            A = M[ea & ~1]
+            B = M[ea | 1]
+            return 6 + n
+        return h
+
+    def mk_DLD_g(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea, n = EA(w)
+            SC = A & 0o77
+            A = M[ea & ~1]
+            B = M[ea | 1]
+            return 6 + n
+        return h
+
+    def mk_ANA_z(w, addr):
+        def h():
+            nonlocal A
+            ea = addr
+            A &= M[ea]
+            return 4
+        return h
+
+    def mk_ANA_c(w, addr):
+        def h():
+            nonlocal A
+            ea = ((P - 1) & 0o77000) | addr
+            A &= M[ea]
+            return 4
+        return h
+
+    def mk_ANA_xz(w, addr):
+        def h():
+            nonlocal A
+            ea = (addr + M[0]) & xmask
+            A &= M[ea]
+            return 4
+        return h
+
+    def mk_ANA_xc(w, addr):
+        def h():
+            nonlocal A
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            A &= M[ea]
+            return 4
+        return h
+
+    def mk_ANA_iz(w, addr):
+        def h():
+            nonlocal A
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            A &= M[ea]
+            return 4 + n
+        return h
+
+    def mk_ANA_ic(w, addr):
+        def h():
+            nonlocal A
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            A &= M[ea]
+            return 4 + n
+        return h
+
+    def mk_ANA_g(w, addr):
+        def h():
+            nonlocal A
+            ea, n = EA(w)
+            A &= M[ea]
+            return 4 + n
+        return h
+
+    def mk_STA_z(w, addr):
+        def h():
+            ea = addr
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            return 4
+        return h
+
+    def mk_STA_c(w, addr):
+        def h():
+            ea = ((P - 1) & 0o77000) | addr
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            return 4
+        return h
+
+    def mk_STA_xz(w, addr):
+        def h():
+            ea = (addr + M[0]) & xmask
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            return 4
+        return h
+
+    def mk_STA_xc(w, addr):
+        def h():
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            return 4
+        return h
+
+    def mk_STA_iz(w, addr):
+        def h():
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            return 4 + n
+        return h
+
+    def mk_STA_ic(w, addr):
+        def h():
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            return 4 + n
+        return h
+
+    def mk_STA_g(w, addr):
+        def h():
+            ea, n = EA(w)
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            return 4 + n
+        return h
+
+    def mk_DST_z(w, addr):
+        def h():
+            nonlocal SC
+            ea = addr
+            SC = A & 0o77
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            ea |= 1
+            if ea & 0o37760:
+                M[ea] = B
+            else:
+                write_low(ea, B)
+            return 6
+        return h
+
+    def mk_DST_c(w, addr):
+        def h():
+            nonlocal SC
+            ea = ((P - 1) & 0o77000) | addr
+            SC = A & 0o77
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            ea |= 1
+            if ea & 0o37760:
+                M[ea] = B
+            else:
+                write_low(ea, B)
+            return 6
+        return h
+
+    def mk_DST_xz(w, addr):
+        def h():
+            nonlocal SC
+            ea = (addr + M[0]) & xmask
+            SC = A & 0o77
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            ea |= 1
+            if ea & 0o37760:
+                M[ea] = B
+            else:
+                write_low(ea, B)
+            return 6
+        return h
+
+    def mk_DST_xc(w, addr):
+        def h():
+            nonlocal SC
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            SC = A & 0o77
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            ea |= 1
+            if ea & 0o37760:
+                M[ea] = B
+            else:
+                write_low(ea, B)
+            return 6
+        return h
+
+    def mk_DST_iz(w, addr):
+        def h():
+            nonlocal SC
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            SC = A & 0o77
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            ea |= 1
+            if ea & 0o37760:
+                M[ea] = B
+            else:
+                write_low(ea, B)
+            return 6 + n
+        return h
+
+    def mk_DST_ic(w, addr):
+        def h():
+            nonlocal SC
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            SC = A & 0o77
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            ea |= 1
+            if ea & 0o37760:
+                M[ea] = B
+            else:
+                write_low(ea, B)
+            return 6 + n
+        return h
+
+    def mk_DST_g(w, addr):
+        def h():
+            nonlocal SC
+            ea, n = EA(w)
+            SC = A & 0o77
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            ea |= 1
+            if ea & 0o37760:
+                M[ea] = B
+            else:
+                write_low(ea, B)
+            return 6 + n
+        return h
+
+    def mk_ERA_z(w, addr):
+        def h():
+            nonlocal A
+            ea = addr
+            A ^= M[ea]
+            return 4
+        return h
+
+    def mk_ERA_c(w, addr):
+        def h():
+            nonlocal A
+            ea = ((P - 1) & 0o77000) | addr
+            A ^= M[ea]
+            return 4
+        return h
+
+    def mk_ERA_xz(w, addr):
+        def h():
+            nonlocal A
+            ea = (addr + M[0]) & xmask
+            A ^= M[ea]
+            return 4
+        return h
+
+    def mk_ERA_xc(w, addr):
+        def h():
+            nonlocal A
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            A ^= M[ea]
+            return 4
+        return h
+
+    def mk_ERA_iz(w, addr):
+        def h():
+            nonlocal A
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            A ^= M[ea]
+            return 4 + n
+        return h
+
+    def mk_ERA_ic(w, addr):
+        def h():
+            nonlocal A
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            A ^= M[ea]
+            return 4 + n
+        return h
+
+    def mk_ERA_g(w, addr):
+        def h():
+            nonlocal A
+            ea, n = EA(w)
+            A ^= M[ea]
+            return 4 + n
+        return h
+
+    def mk_ADD_z(w, addr):
+        def h():
+            nonlocal A, C
+            ea = addr
+            m = M[ea]
+            r = A + m
+            C = (((A ^ r) & (m ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4
+        return h
+
+    def mk_ADD_c(w, addr):
+        def h():
+            nonlocal A, C
+            ea = ((P - 1) & 0o77000) | addr
+            m = M[ea]
+            r = A + m
+            C = (((A ^ r) & (m ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4
+        return h
+
+    def mk_ADD_xz(w, addr):
+        def h():
+            nonlocal A, C
+            ea = (addr + M[0]) & xmask
+            m = M[ea]
+            r = A + m
+            C = (((A ^ r) & (m ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4
+        return h
+
+    def mk_ADD_xc(w, addr):
+        def h():
+            nonlocal A, C
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            m = M[ea]
+            r = A + m
+            C = (((A ^ r) & (m ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4
+        return h
+
+    def mk_ADD_iz(w, addr):
+        def h():
+            nonlocal A, C
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            m = M[ea]
+            r = A + m
+            C = (((A ^ r) & (m ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4 + n
+        return h
+
+    def mk_ADD_ic(w, addr):
+        def h():
+            nonlocal A, C
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            m = M[ea]
+            r = A + m
+            C = (((A ^ r) & (m ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4 + n
+        return h
+
+    def mk_ADD_g(w, addr):
+        def h():
+            nonlocal A, C
+            ea, n = EA(w)
+            m = M[ea]
+            r = A + m
+            C = (((A ^ r) & (m ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4 + n
+        return h
+
+    def mk_DAD_z(w, addr):
+        def h():
+            ea = addr
+            dpadd(ea, 1)
+            return 6
+        return h
+
+    def mk_DAD_c(w, addr):
+        def h():
+            ea = ((P - 1) & 0o77000) | addr
+            dpadd(ea, 1)
+            return 6
+        return h
+
+    def mk_DAD_xz(w, addr):
+        def h():
+            ea = (addr + M[0]) & xmask
+            dpadd(ea, 1)
+            return 6
+        return h
+
+    def mk_DAD_xc(w, addr):
+        def h():
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            dpadd(ea, 1)
+            return 6
+        return h
+
+    def mk_DAD_iz(w, addr):
+        def h():
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            dpadd(ea, 1)
+            return 6 + n
+        return h
+
+    def mk_DAD_ic(w, addr):
+        def h():
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            dpadd(ea, 1)
+            return 6 + n
+        return h
+
+    def mk_DAD_g(w, addr):
+        def h():
+            ea, n = EA(w)
+            dpadd(ea, 1)
+            return 6 + n
+        return h
+
+    def mk_SUB_z(w, addr):
+        def h():
+            nonlocal A, C
+            ea = addr
+            m = M[ea]
+            r = A - m
+            C = (((A ^ m) & (A ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4
+        return h
+
+    def mk_SUB_c(w, addr):
+        def h():
+            nonlocal A, C
+            ea = ((P - 1) & 0o77000) | addr
+            m = M[ea]
+            r = A - m
+            C = (((A ^ m) & (A ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4
+        return h
+
+    def mk_SUB_xz(w, addr):
+        def h():
+            nonlocal A, C
+            ea = (addr + M[0]) & xmask
+            m = M[ea]
+            r = A - m
+            C = (((A ^ m) & (A ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4
+        return h
+
+    def mk_SUB_xc(w, addr):
+        def h():
+            nonlocal A, C
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            m = M[ea]
+            r = A - m
+            C = (((A ^ m) & (A ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4
+        return h
+
+    def mk_SUB_iz(w, addr):
+        def h():
+            nonlocal A, C
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            m = M[ea]
+            r = A - m
+            C = (((A ^ m) & (A ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4 + n
+        return h
+
+    def mk_SUB_ic(w, addr):
+        def h():
+            nonlocal A, C
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            m = M[ea]
+            r = A - m
+            C = (((A ^ m) & (A ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4 + n
+        return h
+
+    def mk_SUB_g(w, addr):
+        def h():
+            nonlocal A, C
+            ea, n = EA(w)
+            m = M[ea]
+            r = A - m
+            C = (((A ^ m) & (A ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4 + n
+        return h
+
+    def mk_DSB_z(w, addr):
+        def h():
+            ea = addr
+            dpadd(ea, -1)
+            return 6
+        return h
+
+    def mk_DSB_c(w, addr):
+        def h():
+            ea = ((P - 1) & 0o77000) | addr
+            dpadd(ea, -1)
+            return 6
+        return h
+
+    def mk_DSB_xz(w, addr):
+        def h():
+            ea = (addr + M[0]) & xmask
+            dpadd(ea, -1)
+            return 6
+        return h
+
+    def mk_DSB_xc(w, addr):
+        def h():
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            dpadd(ea, -1)
+            return 6
+        return h
+
+    def mk_DSB_iz(w, addr):
+        def h():
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            dpadd(ea, -1)
+            return 6 + n
+        return h
+
+    def mk_DSB_ic(w, addr):
+        def h():
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            dpadd(ea, -1)
+            return 6 + n
+        return h
+
+    def mk_DSB_g(w, addr):
+        def h():
+            ea, n = EA(w)
+            dpadd(ea, -1)
+            return 6 + n
+        return h
+
+    def mk_JST_z(w, addr):
+        def h():
+            nonlocal P
+            ea = addr
+            if ea & 0o37760:
+                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+            else:
+                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
+            P = (ea + 1) & pmask
+            return 6
+        return h
+
+    def mk_JST_c(w, addr):
+        def h():
+            nonlocal P
+            ea = ((P - 1) & 0o77000) | addr
+            if ea & 0o37760:
+                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+            else:
+                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
+            P = (ea + 1) & pmask
+            return 6
+        return h
+
+    def mk_JST_xz(w, addr):
+        def h():
+            nonlocal P
+            ea = (addr + M[0]) & xmask
+            if ea & 0o37760:
+                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+            else:
+                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
+            P = (ea + 1) & pmask
+            return 6
+        return h
+
+    def mk_JST_xc(w, addr):
+        def h():
+            nonlocal P
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            if ea & 0o37760:
+                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+            else:
+                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
+            P = (ea + 1) & pmask
+            return 6
+        return h
+
+    def mk_JST_iz(w, addr):
+        def h():
+            nonlocal P
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            if ea & 0o37760:
+                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+            else:
+                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
+            P = (ea + 1) & pmask
+            return 6 + n
+        return h
+
+    def mk_JST_ic(w, addr):
+        def h():
+            nonlocal P
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            if ea & 0o37760:
+                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+            else:
+                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
+            P = (ea + 1) & pmask
+            return 6 + n
+        return h
+
+    def mk_JST_g(w, addr):
+        def h():
+            nonlocal P
+            ea, n = EA(w)
+            if ea & 0o37760:
+                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+            else:
+                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
+            P = (ea + 1) & pmask
+            return 6 + n
+        return h
+
+    def mk_CAS_z(w, addr):
+        def h():
+            nonlocal P
+            ea = addr
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6
+        return h
+
+    def mk_CAS_c(w, addr):
+        def h():
+            nonlocal P
+            ea = ((P - 1) & 0o77000) | addr
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6
+        return h
+
+    def mk_CAS_xz(w, addr):
+        def h():
+            nonlocal P
+            ea = (addr + M[0]) & xmask
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6
+        return h
+
+    def mk_CAS_xc(w, addr):
+        def h():
+            nonlocal P
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6
+        return h
+
+    def mk_CAS_iz(w, addr):
+        def h():
+            nonlocal P
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6 + n
+        return h
+
+    def mk_CAS_ic(w, addr):
+        def h():
+            nonlocal P
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6 + n
+        return h
+
+    def mk_CAS_g(w, addr):
+        def h():
+            nonlocal P
+            ea, n = EA(w)
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6 + n
+        return h
+
+    def mk_IRS_z(w, addr):
+        def h():
+            nonlocal P
+            ea = addr
+            v = (M[ea] + 1) & 0xFFFF
+            if ea & 0o37760:
+                M[ea] = v
+            else:
+                write_low(ea, v)
+            if not v:
+                P = (P + 1) & pmask
+            elif not (M[P] - P + 1) & 0o777:
+                return count_loop(ea, v, 6)
+            return 6
+        return h
+
+    def mk_IRS_c(w, addr):
+        def h():
+            nonlocal P
+            ea = ((P - 1) & 0o77000) | addr
+            v = (M[ea] + 1) & 0xFFFF
+            if ea & 0o37760:
+                M[ea] = v
+            else:
+                write_low(ea, v)
+            if not v:
+                P = (P + 1) & pmask
+            elif not (M[P] - P + 1) & 0o777:
+                return count_loop(ea, v, 6)
+            return 6
+        return h
+
+    def mk_IRS_xz(w, addr):
+        def h():
+            nonlocal P
+            ea = (addr + M[0]) & xmask
+            v = (M[ea] + 1) & 0xFFFF
+            if ea & 0o37760:
+                M[ea] = v
+            else:
+                write_low(ea, v)
+            if not v:
+                P = (P + 1) & pmask
+            return 6
+        return h
+
+    def mk_IRS_xc(w, addr):
+        def h():
+            nonlocal P
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            v = (M[ea] + 1) & 0xFFFF
+            if ea & 0o37760:
+                M[ea] = v
+            else:
+                write_low(ea, v)
+            if not v:
+                P = (P + 1) & pmask
+            return 6
+        return h
+
+    def mk_IRS_iz(w, addr):
+        def h():
+            nonlocal P
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            v = (M[ea] + 1) & 0xFFFF
+            if ea & 0o37760:
+                M[ea] = v
+            else:
+                write_low(ea, v)
+            if not v:
+                P = (P + 1) & pmask
+            return 6 + n
+        return h
+
+    def mk_IRS_ic(w, addr):
+        def h():
+            nonlocal P
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            v = (M[ea] + 1) & 0xFFFF
+            if ea & 0o37760:
+                M[ea] = v
+            else:
+                write_low(ea, v)
+            if not v:
+                P = (P + 1) & pmask
+            return 6 + n
+        return h
+
+    def mk_IRS_g(w, addr):
+        def h():
+            nonlocal P
+            ea, n = EA(w)
+            v = (M[ea] + 1) & 0xFFFF
+            if ea & 0o37760:
+                M[ea] = v
+            else:
+                write_low(ea, v)
+            if not v:
+                P = (P + 1) & pmask
+            return 6 + n
+        return h
+
+    def mk_IMA_z(w, addr):
+        def h():
+            nonlocal A
+            ea = addr
+            v = M[ea]
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            A = v
+            return 6
+        return h
+
+    def mk_IMA_c(w, addr):
+        def h():
+            nonlocal A
+            ea = ((P - 1) & 0o77000) | addr
+            v = M[ea]
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            A = v
+            return 6
+        return h
+
+    def mk_IMA_xz(w, addr):
+        def h():
+            nonlocal A
+            ea = (addr + M[0]) & xmask
+            v = M[ea]
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            A = v
+            return 6
+        return h
+
+    def mk_IMA_xc(w, addr):
+        def h():
+            nonlocal A
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            v = M[ea]
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            A = v
+            return 6
+        return h
+
+    def mk_IMA_iz(w, addr):
+        def h():
+            nonlocal A
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            v = M[ea]
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            A = v
+            return 6 + n
+        return h
+
+    def mk_IMA_ic(w, addr):
+        def h():
+            nonlocal A
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            v = M[ea]
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            A = v
+            return 6 + n
+        return h
+
+    def mk_IMA_g(w, addr):
+        def h():
+            nonlocal A
+            ea, n = EA(w)
+            v = M[ea]
+            if ea & 0o37760:
+                M[ea] = A
+            else:
+                write_low(ea, A)
+            A = v
+            return 6 + n
+        return h
+
+    def mk_STX_z(w, addr):
+        def h():
+            ea = addr
+            if ea & 0o37760:
+                M[ea] = M[0]
+            else:
+                write_low(ea, M[0])
+            return 4
+        return h
+
+    def mk_STX_c(w, addr):
+        def h():
+            ea = ((P - 1) & 0o77000) | addr
+            if ea & 0o37760:
+                M[ea] = M[0]
+            else:
+                write_low(ea, M[0])
+            return 4
+        return h
+
+    def mk_STX_xz(w, addr):
+        def h():
+            ea = (addr + M[0]) & xmask
+            if ea & 0o37760:
+                M[ea] = M[0]
+            else:
+                write_low(ea, M[0])
+            return 4
+        return h
+
+    def mk_STX_xc(w, addr):
+        def h():
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            if ea & 0o37760:
+                M[ea] = M[0]
+            else:
+                write_low(ea, M[0])
+            return 4
+        return h
+
+    def mk_STX_iz(w, addr):
+        def h():
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            if ea & 0o37760:
+                M[ea] = M[0]
+            else:
+                write_low(ea, M[0])
+            return 4 + n
+        return h
+
+    def mk_STX_ic(w, addr):
+        def h():
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            if ea & 0o37760:
+                M[ea] = M[0]
+            else:
+                write_low(ea, M[0])
+            return 4 + n
+        return h
+
+    def mk_STX_g(w, addr):
+        def h():
+            ea, n = EA(w)
+            if ea & 0o37760:
+                M[ea] = M[0]
+            else:
+                write_low(ea, M[0])
+            return 4 + n
+        return h
+
+    def mk_MPY_z(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = addr
+            a = A - ((A & 0x8000) << 1)
+            m = M[ea]
+            m -= (m & 0x8000) << 1
+            p = a * m
+            A = (p >> 15) & 0xFFFF
+            B = p & 0x7FFF
+            SC = (B << 2) & 0o74
+            return 11
+        return h
+
+    def mk_MPY_c(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = ((P - 1) & 0o77000) | addr
+            a = A - ((A & 0x8000) << 1)
+            m = M[ea]
+            m -= (m & 0x8000) << 1
+            p = a * m
+            A = (p >> 15) & 0xFFFF
+            B = p & 0x7FFF
+            SC = (B << 2) & 0o74
+            return 11
+        return h
+
+    def mk_MPY_xz(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = (addr + M[0]) & xmask
+            a = A - ((A & 0x8000) << 1)
+            m = M[ea]
+            m -= (m & 0x8000) << 1
+            p = a * m
+            A = (p >> 15) & 0xFFFF
+            B = p & 0x7FFF
+            SC = (B << 2) & 0o74
+            return 11
+        return h
+
+    def mk_MPY_xc(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            a = A - ((A & 0x8000) << 1)
+            m = M[ea]
+            m -= (m & 0x8000) << 1
+            p = a * m
+            A = (p >> 15) & 0xFFFF
+            B = p & 0x7FFF
+            SC = (B << 2) & 0o74
+            return 11
+        return h
+
+    def mk_MPY_iz(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            a = A - ((A & 0x8000) << 1)
+            m = M[ea]
+            m -= (m & 0x8000) << 1
+            p = a * m
+            A = (p >> 15) & 0xFFFF
+            B = p & 0x7FFF
+            SC = (B << 2) & 0o74
+            return 11 + n
+        return h
+
+    def mk_MPY_ic(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            a = A - ((A & 0x8000) << 1)
+            m = M[ea]
+            m -= (m & 0x8000) << 1
+            p = a * m
+            A = (p >> 15) & 0xFFFF
+            B = p & 0x7FFF
+            SC = (B << 2) & 0o74
+            return 11 + n
+        return h
+
+    def mk_MPY_g(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea, n = EA(w)
+            a = A - ((A & 0x8000) << 1)
+            m = M[ea]
+            m -= (m & 0x8000) << 1
+            p = a * m
+            A = (p >> 15) & 0xFFFF
+            B = p & 0x7FFF
+            SC = (B << 2) & 0o74
+            return 11 + n
+        return h
+
+    def mk_DIV_z(w, addr):
+        def h():
+            ea = addr
+            extra = divide(M[ea])
+            return 2 + extra
+        return h
+
+    def mk_DIV_c(w, addr):
+        def h():
+            ea = ((P - 1) & 0o77000) | addr
+            extra = divide(M[ea])
+            return 2 + extra
+        return h
+
+    def mk_DIV_xz(w, addr):
+        def h():
+            ea = (addr + M[0]) & xmask
+            extra = divide(M[ea])
+            return 2 + extra
+        return h
+
+    def mk_DIV_xc(w, addr):
+        def h():
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            extra = divide(M[ea])
+            return 2 + extra
+        return h
+
+    def mk_DIV_iz(w, addr):
+        def h():
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            extra = divide(M[ea])
+            return 2 + n + extra
+        return h
+
+    def mk_DIV_ic(w, addr):
+        def h():
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            extra = divide(M[ea])
+            return 2 + n + extra
+        return h
+
+    def mk_DIV_g(w, addr):
+        def h():
+            ea, n = EA(w)
+            extra = divide(M[ea])
+            return 2 + n + extra
+        return h
+
+    def mk_LDX_z(w, addr):
+        def h():
+            ea = addr
+            v = M[ea]
+            M[0] = v
+            if big and not EXT:
+                M[(P - 1) & 0o40000] = v
+            return 6
+        return h
+
+    def mk_LDX_c(w, addr):
+        def h():
+            ea = ((P - 1) & 0o77000) | addr
+            v = M[ea]
+            M[0] = v
+            if big and not EXT:
+                M[(P - 1) & 0o40000] = v
+            return 6
+        return h
+
+    def mk_LDX_xz(w, addr):
+        def h():
+            ea = (addr + M[0]) & xmask
+            v = M[ea]
+            M[0] = v
+            if big and not EXT:
+                M[(P - 1) & 0o40000] = v
+            return 6
+        return h
+
+    def mk_LDX_xc(w, addr):
+        def h():
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            v = M[ea]
+            M[0] = v
+            if big and not EXT:
+                M[(P - 1) & 0o40000] = v
+            return 6
+        return h
+
+    def mk_LDX_iz(w, addr):
+        def h():
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            v = M[ea]
+            M[0] = v
+            if big and not EXT:
+                M[(P - 1) & 0o40000] = v
+            return 6 + n
+        return h
+
+    def mk_LDX_ic(w, addr):
+        def h():
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            v = M[ea]
+            M[0] = v
+            if big and not EXT:
+                M[(P - 1) & 0o40000] = v
+            return 6 + n
+        return h
+
+    def mk_LDX_g(w, addr):
+        def h():
+            ea, n = EA(w)
+            v = M[ea]
+            M[0] = v
+            if big and not EXT:
+                M[(P - 1) & 0o40000] = v
+            return 6 + n
+        return h
+
+    FACT = {
+        ("JMP", "z"): mk_JMP_z,
+        ("JMP", "c"): mk_JMP_c,
+        ("JMP", "xz"): mk_JMP_xz,
+        ("JMP", "xc"): mk_JMP_xc,
+        ("JMP", "iz"): mk_JMP_iz,
+        ("JMP", "ic"): mk_JMP_ic,
+        ("JMP", "g"): mk_JMP_g,
+        ("LDA", "z"): mk_LDA_z,
+        ("LDA", "c"): mk_LDA_c,
+        ("LDA", "xz"): mk_LDA_xz,
+        ("LDA", "xc"): mk_LDA_xc,
+        ("LDA", "iz"): mk_LDA_iz,
+        ("LDA", "ic"): mk_LDA_ic,
+        ("LDA", "g"): mk_LDA_g,
+        ("DLD", "z"): mk_DLD_z,
+        ("DLD", "c"): mk_DLD_c,
+        ("DLD", "xz"): mk_DLD_xz,
+        ("DLD", "xc"): mk_DLD_xc,
+        ("DLD", "iz"): mk_DLD_iz,
+        ("DLD", "ic"): mk_DLD_ic,
+        ("DLD", "g"): mk_DLD_g,
+        ("ANA", "z"): mk_ANA_z,
+        ("ANA", "c"): mk_ANA_c,
+        ("ANA", "xz"): mk_ANA_xz,
+        ("ANA", "xc"): mk_ANA_xc,
+        ("ANA", "iz"): mk_ANA_iz,
+        ("ANA", "ic"): mk_ANA_ic,
+        ("ANA", "g"): mk_ANA_g,
+        ("STA", "z"): mk_STA_z,
+        ("STA", "c"): mk_STA_c,
+        ("STA", "xz"): mk_STA_xz,
+        ("STA", "xc"): mk_STA_xc,
+        ("STA", "iz"): mk_STA_iz,
+        ("STA", "ic"): mk_STA_ic,
+        ("STA", "g"): mk_STA_g,
+        ("DST", "z"): mk_DST_z,
+        ("DST", "c"): mk_DST_c,
+        ("DST", "xz"): mk_DST_xz,
+        ("DST", "xc"): mk_DST_xc,
+        ("DST", "iz"): mk_DST_iz,
+        ("DST", "ic"): mk_DST_ic,
+        ("DST", "g"): mk_DST_g,
+        ("ERA", "z"): mk_ERA_z,
+        ("ERA", "c"): mk_ERA_c,
+        ("ERA", "xz"): mk_ERA_xz,
+        ("ERA", "xc"): mk_ERA_xc,
+        ("ERA", "iz"): mk_ERA_iz,
+        ("ERA", "ic"): mk_ERA_ic,
+        ("ERA", "g"): mk_ERA_g,
+        ("ADD", "z"): mk_ADD_z,
+        ("ADD", "c"): mk_ADD_c,
+        ("ADD", "xz"): mk_ADD_xz,
+        ("ADD", "xc"): mk_ADD_xc,
+        ("ADD", "iz"): mk_ADD_iz,
+        ("ADD", "ic"): mk_ADD_ic,
+        ("ADD", "g"): mk_ADD_g,
+        ("DAD", "z"): mk_DAD_z,
+        ("DAD", "c"): mk_DAD_c,
+        ("DAD", "xz"): mk_DAD_xz,
+        ("DAD", "xc"): mk_DAD_xc,
+        ("DAD", "iz"): mk_DAD_iz,
+        ("DAD", "ic"): mk_DAD_ic,
+        ("DAD", "g"): mk_DAD_g,
+        ("SUB", "z"): mk_SUB_z,
+        ("SUB", "c"): mk_SUB_c,
+        ("SUB", "xz"): mk_SUB_xz,
+        ("SUB", "xc"): mk_SUB_xc,
+        ("SUB", "iz"): mk_SUB_iz,
+        ("SUB", "ic"): mk_SUB_ic,
+        ("SUB", "g"): mk_SUB_g,
+        ("DSB", "z"): mk_DSB_z,
+        ("DSB", "c"): mk_DSB_c,
+        ("DSB", "xz"): mk_DSB_xz,
+        ("DSB", "xc"): mk_DSB_xc,
+        ("DSB", "iz"): mk_DSB_iz,
+        ("DSB", "ic"): mk_DSB_ic,
+        ("DSB", "g"): mk_DSB_g,
+        ("JST", "z"): mk_JST_z,
+        ("JST", "c"): mk_JST_c,
+        ("JST", "xz"): mk_JST_xz,
+        ("JST", "xc"): mk_JST_xc,
+        ("JST", "iz"): mk_JST_iz,
+        ("JST", "ic"): mk_JST_ic,
+        ("JST", "g"): mk_JST_g,
+        ("CAS", "z"): mk_CAS_z,
+        ("CAS", "c"): mk_CAS_c,
+        ("CAS", "xz"): mk_CAS_xz,
+        ("CAS", "xc"): mk_CAS_xc,
+        ("CAS", "iz"): mk_CAS_iz,
+        ("CAS", "ic"): mk_CAS_ic,
+        ("CAS", "g"): mk_CAS_g,
+        ("IRS", "z"): mk_IRS_z,
+        ("IRS", "c"): mk_IRS_c,
+        ("IRS", "xz"): mk_IRS_xz,
+        ("IRS", "xc"): mk_IRS_xc,
+        ("IRS", "iz"): mk_IRS_iz,
+        ("IRS", "ic"): mk_IRS_ic,
+        ("IRS", "g"): mk_IRS_g,
+        ("IMA", "z"): mk_IMA_z,
+        ("IMA", "c"): mk_IMA_c,
+        ("IMA", "xz"): mk_IMA_xz,
+        ("IMA", "xc"): mk_IMA_xc,
+        ("IMA", "iz"): mk_IMA_iz,
+        ("IMA", "ic"): mk_IMA_ic,
+        ("IMA", "g"): mk_IMA_g,
+        ("STX", "z"): mk_STX_z,
+        ("STX", "c"): mk_STX_c,
+        ("STX", "xz"): mk_STX_xz,
+        ("STX", "xc"): mk_STX_xc,
+        ("STX", "iz"): mk_STX_iz,
+        ("STX", "ic"): mk_STX_ic,
+        ("STX", "g"): mk_STX_g,
+        ("MPY", "z"): mk_MPY_z,
+        ("MPY", "c"): mk_MPY_c,
+        ("MPY", "xz"): mk_MPY_xz,
+        ("MPY", "xc"): mk_MPY_xc,
+        ("MPY", "iz"): mk_MPY_iz,
+        ("MPY", "ic"): mk_MPY_ic,
+        ("MPY", "g"): mk_MPY_g,
+        ("DIV", "z"): mk_DIV_z,
+        ("DIV", "c"): mk_DIV_c,
+        ("DIV", "xz"): mk_DIV_xz,
+        ("DIV", "xc"): mk_DIV_xc,
+        ("DIV", "iz"): mk_DIV_iz,
+        ("DIV", "ic"): mk_DIV_ic,
+        ("DIV", "g"): mk_DIV_g,
+        ("LDX", "z"): mk_LDX_z,
+        ("LDX", "c"): mk_LDX_c,
+        ("LDX", "xz"): mk_LDX_xz,
+        ("LDX", "xc"): mk_LDX_xc,
+        ("LDX", "iz"): mk_LDX_iz,
+        ("LDX", "ic"): mk_LDX_ic,
+        ("LDX", "g"): mk_LDX_g,
+    }
+    DP_OF = {"LDA": "DLD", "STA": "DST", "ADD": "DAD", "SUB": "DSB"}
+    # --- END GENERATED
+
+    # ------------------------------------------------------- memory reference decode
+    def decode_mr(w, op):
+        name, extra = ISA.MR[op]
+        if op == 0o15:
+            if not model.full_516:
+                return illegal(w)
+            if w & 0x4000:              # the tag bit is part of the opcode
+                name, w = "LDX", w & ~0x4000
+        elif name in ("MPY", "DIV") and not model.has_hsa:
+            return illegal(w)
+        if DP and name in DP_OF:
+            name = DP_OF[name]
+        if w & 0x8000 and not (w & 0x4000 or EXT or big):
+            mode = "ic" if w & 0o1000 else "iz"
+        elif w & 0x8000 or (big and not EXT and (w & 0x4000 or not w & 0o1000)):
+            mode = "g"
+        elif w & 0x4000:
+            mode = "xc" if w & 0o1000 else "xz"
+        else:
+            mode = "c" if w & 0o1000 else "z"
+        return FACT[(name, mode)](w, (w & 0o777) & pmask)
+
+    # ------------------------------------------------------------- generic B
+    def g_hlt(cost=B_COST["HLT"]):
+        nonlocal halted, stop, reason
+        halted = True; stop = 0; reason = "HLT"
+        return cost
+    def g_enb(cost=B_COST["ENB"]):
+        nonlocal enb, stop
+        enb = 1; stop = 0
+        return cost
+    def g_inh(cost=B_COST["INH"]):
+        nonlocal PI, enb
+        PI = False; enb = 0
+        return cost
+    def g_iab(cost=B_COST["IAB"]):
+        nonlocal A, B, SC
+        SC = B & 0o77           # B passes through the E (shift count) register
+        A, B = B, A
+        return cost
+    def g_sca(cost=B_COST["SCA"]):
+        nonlocal A
+        A = SC & 0o77
+        return cost
+    def g_ink(cost=B_COST["INK"]):
+        nonlocal A
+        A = (C << 15) | (int(DP) << 14) | (int(pme) << 13) | (SC & 0o77)
+        return cost
+    def g_nrm(cost=B_COST["NRM"]):
+        nonlocal A, B, SC
+        n = 0
+        while n < 32 and ((A >> 15) & 1) == ((A >> 14) & 1):
+            A = ((A << 1) & 0xFFFF) | ((B >> 14) & 1)
+            B = (B & 0x8000) | ((B << 1) & 0x7FFF)
+            n += 1
+        SC = 0 if n >= 32 else n
+        return cost + n * ISA.NRM_PER_PLACE
+    def g_dbl(cost=B_COST["DBL"]):
+        nonlocal DP
+        DP = True; retable()
+        return cost
+    def g_sgl(cost=B_COST["SGL"]):
+        nonlocal DP
+        DP = False; retable()
+        return cost
+    def g_exa(cost=B_COST["EXA"]):
+        nonlocal EXT, ext_off, jkeep
+        EXT = True; ext_off = False; jkeep = 0o100000; retable()
+        return cost
+    def g_dxa(cost=B_COST["DXA"]):
+        nonlocal ext_off
+        ext_off = True          # takes effect at the next JMP (see JMP wrapper)
+        retable()
+        return cost
+    def g_nop(cost=ISA.FETCH):     # generic B codes the 516 ignores; RMP
+        return cost
+    def g_erm():                # memory lockout not modelled: ENB semantics
+        return g_enb()
+
+    GEN_B = {"HLT": g_hlt, "ENB": g_enb, "INH": g_inh, "IAB": g_iab, "SCA": g_sca,
+             "INK": g_ink, "NRM": g_nrm, "DBL": g_dbl, "SGL": g_sgl, "EXA": g_exa,
+             "DXA": g_dxa, "RMP": g_nop, "ERM": g_erm}
+
+    def decode_generic_b(w):
+        if w in ISA.GENERIC_B:
+            name = ISA.GENERIC_B[w][0]
+            if name in ISA.NOT_ON_116 and not model.full_516:
+                return illegal(w)
+            if name in ("SCA", "NRM") and not model.has_hsa:
+                return illegal(w)
+            if name in ("EXA", "DXA") and not model.has_ext:
+                return illegal(w)
+            return GEN_B[name]
+        if w in ISA.HLT_ALIASES and model.full_516:
+            return g_hlt
+        return illegal(w) if not model.full_516 else g_nop
+
+    # ------------------------------------------------------------- generic A
+    def decode_generic_a(w):
+        name = ISA.GENERIC_A.get(w) or ISA.GENERIC_A.get(w ^ 0o1000)
+        if name is not None and not model.full_516:
+            if name in ISA.NOT_ON_116:
+                return illegal(w)
+            return OPR[name]
+        if name is not None and name != "CCA":
+            return OPR[name]
+        if not model.full_516:
+            return illegal(w)
+        return mk_gate(w)
+
+    def o_chs(cost=OPR_COST):
+        nonlocal A; A ^= 0x8000; return cost
+    def o_cra(cost=OPR_COST):
+        nonlocal A; A = 0; return cost
+    def o_ssp(cost=OPR_COST):
+        nonlocal A; A &= 0x7FFF; return cost
+    def o_rcb(cost=OPR_COST):
+        nonlocal C; C = 0; return cost
+    def o_cca(cost=OPR_COST):    # DDP-116: clear C and A (choice, see docs)
+        nonlocal A, C; A = 0; C = 0; return cost
+    def o_csa(cost=OPR_COST):
+        nonlocal A, C; C = A >> 15; A &= 0x7FFF; return cost
+    def o_cma(cost=OPR_COST):
+        nonlocal A; A ^= 0xFFFF; return cost
+    def o_tca(cost=OPR_COST + ISA.TWO_PASS):
+        nonlocal A; A = (-A) & 0xFFFF; return cost
+    def o_ssm(cost=OPR_COST):
+        nonlocal A; A |= 0x8000; return cost
+    def o_scb(cost=OPR_COST):
+        nonlocal C; C = 1; return cost
+    def o_car(cost=OPR_COST):
+        nonlocal A; A &= 0o177400; return cost
+    def o_cal(cost=OPR_COST):
+        nonlocal A; A &= 0o377; return cost
+    def o_icl(cost=OPR_COST):
+        nonlocal A; A >>= 8; return cost
+    def o_aoa(cost=OPR_COST):
+        nonlocal A, C
+        C = 1 if A == 0x7FFF else 0
+        A = (A + 1) & 0xFFFF; return cost
+    def o_aca(cost=OPR_COST):
+        nonlocal A, C
+        c = C
+        C = 1 if (A == 0x7FFF and c) else 0
+        A = (A + c) & 0xFFFF; return cost
+    def o_icr(cost=OPR_COST):
+        nonlocal A; A = (A << 8) & 0xFF00; return cost
+    def o_ica(cost=OPR_COST):
+        nonlocal A; A = ((A << 8) | (A >> 8)) & 0xFFFF; return cost
+
+    OPR = {"CHS": o_chs, "CRA": o_cra, "SSP": o_ssp, "RCB": o_rcb, "CCA": o_cca,
+           "CSA": o_csa, "CMA": o_cma, "TCA": o_tca, "SSM": o_ssm, "SCB": o_scb,
+           "CAR": o_car, "CAL": o_cal, "ICL": o_icl, "AOA": o_aoa, "ACA": o_aca,
+           "ICR": o_icr, "ICA": o_ica}
+
+    def mk_gate(w):
+        """Undefined operate codes on the 516/316: the H316 gate equations."""
+        m = lambda k: (w >> (16 - k)) & 1
+        m8, m9, m10, m11, m12, m13, m14, m15, m16 = (m(k) for k in range(8, 17))
+        jamkn = m12 | m16
+        easbm = m9 | m11
+        eastl = jamkn | easbm
+        setaz = m8 & m15
+        clatr = m11 | m15 | m16
+        cla1r = m10 | m14
+        edahs = (m11 & m14) | m15 | m16
+        edals = (m11 & m13) | m15 | m16
+        etahs = m9 & m11
+        etals = m10 & m11
+        eda1r = (m8 & m10) | m14
+        cbitl = m9 & (1 - m11)
+        cbite = m8 & m9
+        cbitg = m10 & m12
+        def h():
+            nonlocal A, C
+            eiki7 = 1 if (m15 and (C or not m13)) else 0
+            aleg = A if eastl else 0
+            bleg = 0 if easbm else 0xFFFF
+            jam = jamkn
+            if jam:
+                D = aleg ^ bleg
+            else:
+                D = (aleg + bleg + eiki7) & 0xFFFF
+            ax = A
+            if setaz:
+                ax = D; aleg = D; bleg = 0; jam = 0
+                D = (aleg + eiki7) & 0xFFFF
+            if clatr: ax = 0
+            if cla1r: ax &= 0x7FFF
+            if edahs: ax |= D & 0o177400
+            if edals: ax |= D & 0o377
+            if etahs: ax |= (D << 8) & 0o177400
+            if etals: ax |= (D >> 8) & 0o377
+            if eda1r: ax |= D & 0x8000
+            if cbitl:
+                C = 1 if (not jam and ((bleg and not eiki7 and D == 0o77777) or
+                                       (not bleg and eiki7 and D == 0o100000))) else 0
+            if cbite or (cbitg and D & 0x8000):
+                C = 1
+            A = ax
+            return OPR_COST + ISA.TWO_PASS if setaz else OPR_COST
+        return h
+
+    # ------------------------------------------------------------- shifts
+    def decode_shift(w):
+        fn = (w >> 6) & 0o17
+        name, long_, rot, arith, left = ISA.SHIFTS[fn]
+        n = ISA.shift_count(w)
+        cost = ISA.FETCH + ISA.SHIFT_EXTRA + n * ISA.SHIFT_PER_PLACE
+        if not model.full_516 and "/" in name:
+            return illegal(w)
+        def h():
+            nonlocal A, B, C, SC
+            if long_:
+                if arith and not rot:
+                    # 31-bit A,B (B bit 1 not involved)
+                    v = (A << 15) | (B & 0x7FFF); b1 = B & 0x8000
+                    if left:
+                        c = 0; s = A >> 15
+                        for _ in range(n):
+                            v = (v << 1) & 0x7FFFFFFF
+                            if (v >> 30) != s: c = 1
+                        C = c
+                    else:
+                        sign = A >> 15; c = C
+                        for _ in range(n):
+                            c = v & 1; v = (v >> 1) | (sign << 30)
+                        C = c
+                    A = (v >> 15) & 0xFFFF; B = b1 | (v & 0x7FFF)
+                    SC = B & 0o77
+                    return cost
+                v = (A << 16) | B; width = 32; top = 1 << 31
+            else:
+                v = A; width = 16; top = 0x8000
+            allm = (1 << width) - 1
+            c = C
+            if left:
+                if arith and not rot:
+                    c = 0
+                    for _ in range(n):
+                        nv = (v << 1) & allm
+                        if (nv ^ v) & top: c = 1
+                        v = nv
+                elif rot and not arith:
+                    for _ in range(n):
+                        c = 1 if v & top else 0
+                        v = ((v << 1) & allm) | c
+                elif arith and rot:      # ALS/LLS variant: bit out re-enters, C overflow
+                    c = 0
+                    for _ in range(n):
+                        out = 1 if v & top else 0
+                        nv = ((v << 1) & allm) | out
+                        if (nv ^ v) & top: c = 1
+                        v = nv
+                else:
+                    for _ in range(n):
+                        c = 1 if v & top else 0
+                        v = (v << 1) & allm
+            else:
+                for _ in range(n):
+                    out = v & 1
+                    if rot and not arith:
+                        v = (v >> 1) | (out << (width - 1))
+                    elif arith and not rot:
+                        v = (v >> 1) | (v & top)
+                    elif arith and rot:  # ARS/LRS variant: bit out ORed into bit 1
+                        v = (v >> 1) | (v & top) | (out << (width - 1))
+                    else:
+                        v >>= 1
+                    c = out
+            C = c
+            if long_:
+                A = v >> 16; B = v & 0xFFFF
+            else:
+                A = v
+            SC = B & 0o77           # shifts leave B's low bits in SC (AW, schematics)
+            return cost
+        return h
+
+    # ------------------------------------------------------------- skips
+    def decode_skip(w):
+        rev = w & 0o1000
+        bits = w & 0o777
+        def cond():
+            return ((bits & 0o400 and A & 0x8000) or (bits & 0o100 and A & 1) or
+                    (bits & 0o040 and A) or (bits & SS) or (bits & 0o001 and C) or
+                    (bits & 0o200 and False))
+        if rev:
+            def h():
+                nonlocal P
+                if cond():
+                    P = (P + 1) & pmask
+                return SKIP_COST
+        else:
+            def h():
+                nonlocal P
+                if not cond():
+                    P = (P + 1) & pmask
+                return SKIP_COST
+        return h
+
+    # ------------------------------------------------------------- I/O
+    def idle(cost):
+        """After an I/O that did not skip: jump over an I/O + JMP *-1 wait loop.
+
+        The loop alternates I/O (cost) and JMP (2); nothing it tests can change
+        before the next event, so time advances to the first instruction boundary
+        at or after ``stop`` exactly as if every iteration had run.  Any other loop
+        behind the I/O is looked at by wait_loop() (the inner loop stops for it)."""
+        nonlocal P, wl_hit, wl_wait, stop
+        if not skip_ok:
+            return cost
+        w2 = M[P]
+        tgt = (w2 & 0o777) | ((P & 0o77000) if w2 & 0o1000 else 0)
+        if w2 & 0o176000 != 0o002000 or tgt != ((P - 1) & pmask):
+            if wl_wait:
+                wl_wait -= 1
+            else:
+                wl_hit = (P - 1) & pmask; stop = 0
+            return cost
+        span = stop - cyc
+        period = cost + JMP_COST
+        if span <= cost:
+            return cost
+        k = -(-span // period)                 # next I/O boundary
+        j = -(-(span - cost) // period)        # next JMP boundary
+        tj = j * period + cost
+        if tj < k * period:
+            ic[0] += 2 * j
+            return tj
+        P = (P - 1) & pmask
+        ic[0] += 2 * k - 1
+        return k * period
+
+    def wait_loop(horizon):
+        """A wait loop of any shape: the I/O at ``wl_hit`` did not skip.  If the whole
+        machine state (registers, interrupt state, all of memory) is the same as after
+        the previous time that I/O did not skip, and nothing happened meanwhile (no
+        event scheduled, dispatched or cancelled, no I/O that acts), every further
+        turn of the loop is the same turn: whole turns are skipped up to ``horizon``
+        (the next event or the run's limit), and the loop runs on from there."""
+        nonlocal cyc, wl_hit, wl_p, wl_st, wl_snap, wl_cyc, wl_ic, wl_gen, wl_cool, wl_wait
+        here = wl_hit
+        wl_hit = -1
+        st = (P, A, B, C, SC, PI, enb, mask, SS, EXT, DP, ext_off, start_req, start_held)
+        gen = (clock.changes, fx)
+        if here == wl_p:
+            if st == wl_st and gen == wl_gen and M == wl_snap:
+                period = cyc - wl_cyc
+                k = (horizon - cyc) // period
+                if k > 0:
+                    cyc += k * period
+                    ic[0] += k * (ic[0] - wl_ic)
+                wl_cool = 0
+                wl_cyc = cyc; wl_ic = ic[0]
+                return
+            wl_cool = min(2 * wl_cool + 1, 255)   # not a fixed loop: look less often
+            wl_wait = wl_cool
+        wl_p = here; wl_st = st; wl_gen = gen; wl_snap = M[:]; wl_cyc = cyc; wl_ic = ic[0]
+
+    def count_loop(ea, v, cost):
+        """IRS COUNT / JMP *-1 (the JMP direct, back to the IRS): a counted delay loop,
+        run in one step to its exit or to the first instruction boundary at or after
+        ``stop`` (an event or the run's limit) -- the counter, P, the time and the
+        instruction count are what they would be there had every turn run.  Taken
+        from the loop's second turn in a run, so a breakpoint on it is still hit."""
+        nonlocal P, loop_seen
+        a = (P - 1) & pmask
+        w2 = M[P]
+        if not skip_ok or w2 & 0o176000 != 0o002000 or ext_off or \
+                (big and not EXT and not w2 & 0o1000):
+            return cost
+        tgt = (w2 & 0o777) | ((P & 0o77000) if w2 & 0o1000 else 0)
+        if tgt != a or ea == a or ea == P or not ea & 0o37760:
+            return cost
+        if loop_seen != a:
+            loop_seen = a
+            return cost
+        span = stop - cyc
+        if span <= cost:
+            return cost
+        period = cost + JMP_COST
+        n = 0x10000 - v                     # IRSs still to come; the last one skips
+        if period * n < span:               # the loop ends before the event
+            M[ea] = 0
+            P = (P + 1) & pmask
+            ic[0] += 2 * n
+            return period * n + cost
+        j = -(-(span - cost) // period)     # next boundary before the JMP
+        m = -(-span // period)              # next boundary before the IRS
+        if cost + period * j < period * m:
+            M[ea] = (v + j) & 0xFFFF
+            ic[0] += 2 * j
+            return cost + period * j
+        M[ea] = (v + m - 1) & 0xFFFF
+        P = a
+        ic[0] += 2 * m - 1
+        return period * m
+
+    def mk_ocp(fn, dev):
+        def h():
+            nonlocal fx
+            clock.now = cyc + IO_COST
+            fx += 1
+            devtab[dev].ocp(fn, dev)
+            return IO_COST
+        return h
+
+    def mk_sks(fn, dev):
+        def h():
+            nonlocal P
+            clock.now = cyc + IO_COST
+            if devtab[dev].sks(fn, dev):
+                P = (P + 1) & pmask
+                return IO_COST
+            return idle(IO_COST)
+        return h
+
+    def mk_ina(fn, dev, clear):
+        def h():
+            nonlocal A, P, fx
+            clock.now = cyc + IO_COST
+            v = devtab[dev].ina(fn, dev)
+            if v is None:
+                return idle(IO_COST)
+            fx += 1
+            A = (v if clear else (A | v)) & 0xFFFF
+            P = (P + 1) & pmask
+            return IO_COST
+        return h
+
+    def mk_ota(fn, dev):
+        def h():
+            nonlocal P, fx
+            clock.now = cyc + IO_COST
+            if devtab[dev].ota(fn, dev, A):
+                fx += 1
+                P = (P + 1) & pmask
+                return IO_COST
+            return idle(IO_COST)
+        return h
+
+    def smk():
+        nonlocal mask, stop, fx
+        mask = A; stop = 0; fx += 1      # a newly unmasked request may be taken at once
+        return IO_COST
+
+    def otk():
+        nonlocal C, DP, SC, EXT, ext_off, jkeep, fx
+        fx += 1
+        C = A >> 15
+        DP = bool(A & 0x4000)
+        if model.has_ext:
+            if A & 0x2000:
+                EXT = True; ext_off = False; jkeep = 0o100000
+            else:
+                ext_off = True
+        SC = A & 0o37
+        retable()
+        return IO_COST
+
+    def g_io_nop(cost=IO_COST):
+        return cost
+
+    def decode_io(w):
+        fn = (w >> 6) & 0o17
+        dev = w & 0o77
+        kind = w & 0o140000
+        if kind == 0o140000 and dev == 0o20:
+            if fn == 0:
+                return smk
+            if fn == 0o10 and model.full_516:
+                return otk
+            if not model.full_516:
+                return illegal(w)
+            return g_io_nop                   # other option registers: accepted
+        if kind == 0:
+            return mk_ocp(fn, dev)
+        if kind == 0o040000:
+            return mk_sks(fn, dev)
+        if kind == 0o100000:
+            return mk_ina(fn & 0o7, dev, bool(fn & 0o10))
+        return mk_ota(fn, dev)
+
+    # ------------------------------------------------------------- illegal
+    def illegal(w):
+        policy = cfg.illegal
+        if policy == "nop":
+            return g_nop
+        def h():
+            nonlocal halted, reason, stop, P
+            P = (P - 1) & pmask
+            halted = True; stop = 0
+            reason = (f"illegal instruction {w:06o} ({ISA.mnemonic(w)}) at {P:06o}: "
+                      f"not on the {model.name}")
+            return 0
+        return h
+
+    # ------------------------------------------------------------- tables
+    def decode(w):
+        op = (w >> 10) & 0o17
+        if op == 0:
+            ft = w >> 14
+            return (decode_generic_b, decode_shift, decode_skip, decode_generic_a)[ft](w)
+        if op == 0o14:
+            return decode_io(w)
+        return decode_mr(w, op)
+
+    def decode_into(w):
+        """Fill one table slot on first use (tables start empty: fast start-up)."""
+        h = decode(w)
+        if ext_off and (w >> 10) & 0o17 == 0o01:
+            h = mk_leave_ext(h)        # DXA and OTK-off take effect at the next JMP
+        T[w] = h
+        return h
+
+    def mk_leave_ext(h0):
+        def h():
+            nonlocal EXT, ext_off, jkeep, stop
+            cost = h0()
+            EXT = False; ext_off = False; jkeep = 0o140000; stop = 0
+            retable()
+            return cost
+        return h
+
+    def retable():
+        nonlocal T, stop, xmask
+        xmask = pmask & (0o77777 if EXT else 0o37777)
+        key = (EXT, DP, ext_off)
+        t = tables.get(key)
+        if t is None:
+            t = tables[key] = [None] * 65536
+        T = t
+        stop = 0                 # the inner loop must pick up the new table
+
+    # ------------------------------------------------------------- execution
+    def inner():
+        nonlocal P, cyc
+        t = T
+        m = M
+        pm = pmask
+        count = 0
+        while True:
+            try:
+                while cyc < stop:
+                    w = m[P]
+                    P = (P + 1) & pm
+                    cyc += t[w]()
+                    count += 1
+                break
+            except TypeError:
+                if t[w] is not None:
+                    raise
+                decode_into(w)          # first execution of this word: decode, retry
+                P = (P - 1) & pm
+        ic[0] += count
+
+    def inner_slow(bps, tracer, first):
+        nonlocal P, cyc, halted, reason, stop
+        while cyc < stop:
+            if P in bps and not first:
+                halted = True; reason = f"breakpoint at {P:06o}"
+                return
+            first = False
+            w = M[P]
+            if tracer is not None:
+                tracer(cyc, P, w, A, B, M[0], C)
+            P = (P + 1) & pmask
+            cyc += (T[w] or decode_into(w))()
+            ic[0] += 1
+
+    def interrupt():
+        nonlocal PI, P, cyc, EXT, pme, jkeep, start_req
+        PI = False
+        start_req = False
+        if model.has_ext:
+            pme = EXT
+            if not EXT:
+                EXT = True; jkeep = 0o100000
+                retable()
+        ea, n = EA(0o100063)
+        write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
+        P = (ea + 1) & pmask
+        cyc += ISA.INTERRUPT + n - INDIRECT   # the level through '63 is in INTERRUPT
+        ic[0] += 1
+
+    def run(limit, bps=(), tracer=None, max_instr=None):
+        """Run until HLT, a stop, a breakpoint or machine time ``limit``."""
+        nonlocal halted, reason, stop, enb, PI, cyc, start_held, loop_seen, wl_p, wl_hit
+        halted = False; reason = ""
+        loop_seen = wl_p = wl_hit = -1    # loops are skipped once seen whole in this run
+        if T is None:
+            retable()
+        slow = bool(bps) or tracer is not None
+        first = True            # a breakpoint at the starting P does not stop at once
+        while True:
+            if clock.next_time <= cyc:
+                clock.now = cyc
+                clock.run_due()
+                clock.now = cyc
+            if halted:
+                if reason == "HLT" and start_held:
+                    # halted while START is down: the release restarts the machine
+                    start_held = False
+                    cyc = max(cyc, start_release)
+                    halted = False; reason = ""
+                    continue
+                break
+            if cyc >= limit:
+                reason = "limit"
+                break
+            if max_instr is not None and ic[0] >= max_instr:
+                reason = "instruction limit"
+                break
+            if PI and enb == 0 and (bus.requests & mask or start_req):
+                interrupt()
+                continue
+            if enb == 1:
+                enb = 2
+                stop = cyc + 1
+            elif max_instr is not None:
+                stop = min(cyc + 1, limit)
+            else:
+                stop = min(limit, clock.next_time)
+                if wl_hit >= 0:
+                    wait_loop(stop)
+            if slow:
+                inner_slow(bps, tracer, first)
+                if halted and reason.startswith("breakpoint"):
+                    break
+            else:
+                inner()
+            first = False
+            if enb == 2:
+                enb = 0
+                PI = True
+        clock.now = cyc
+        return reason
+
+    def wake(t):
+        nonlocal stop
+        if t < stop:
+            stop = t
+
+    def irq_wake():
+        nonlocal stop
+        stop = 0
+
+    def steal(half):
+        nonlocal cyc
+        cyc += half
+        clock.now = cyc
+
+    def press_start(hold):
+        nonlocal start_held, start_release, stop, start_req
+        start_held = True; start_release = clock.now + hold
+        clock.at(start_release, release_start, "START released")
+
+    def release_start():
+        nonlocal start_held, start_req, stop
+        if start_held:          # released while running: a start-button interrupt
+            start_held = False
+            start_req = True
+            stop = 0
+
+    def master_clear():
+        nonlocal A, B, P, C, SC, PI, enb, EXT, ext_off, DP, pme, mask, jkeep, halted
+        nonlocal start_req
+        A = B = P = C = 0
+        SC = 0o77
+        PI = False; enb = 0; EXT = False; ext_off = False; DP = False; pme = False
+        mask = 0; jkeep = 0o140000; halted = True; start_req = False
+        bus.reset()
+        retable()
+
+    def get(name):
+        return {"A": A, "B": B, "P": P, "C": C, "X": M[0], "SC": SC, "PI": PI,
+                "MASK": mask, "EXT": EXT, "DP": DP, "SS": SS, "CYC": cyc,
+                "HALTED": halted, "REASON": reason, "ENB": enb}[name]
+
+    def put(name, v):
+        nonlocal A, B, P, C, SC, PI, mask, SS, cyc, unprot, skip_ok
+        if name == "A": A = v & 0xFFFF
+        elif name == "B": B = v & 0xFFFF
+        elif name == "P": P = v & pmask
+        elif name == "C": C = v & 1
+        elif name == "X": M[0] = v & 0xFFFF
+        elif name == "SC": SC = v & 0o77
+        elif name == "PI": PI = bool(v)
+        elif name == "MASK": mask = v & 0xFFFF
+        elif name == "SS": SS = v & 0o36
+        elif name == "CYC": cyc = v; clock.now = v
+        elif name == "PROTECT": unprot = not v
+        elif name == "IDLE_SKIP": skip_ok = bool(v)
+        else: raise KeyError(name)
+
+    def pc_now():
+        return P
+
+    def request_stop(why):
+        nonlocal halted, reason, stop
+        halted = True; reason = why; stop = 0
+
+    clock.wake = wake
+    bus.on_irq = irq_wake
+    return dict(run=run, get=get, put=put, steal=steal, press_start=press_start,
+                master_clear=master_clear, pc=pc_now,
+                request_stop=request_stop)
