@@ -7,7 +7,6 @@ behave the same, as in SIMH.  A bad command gets a one-line error and nothing el
 """
 from __future__ import annotations
 
-import shlex
 import sys
 from pathlib import Path
 

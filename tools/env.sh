@@ -6,7 +6,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VENV="$ROOT/.venv"
 STAMP="$VENV/.installed-$(sha1sum "$ROOT/pyproject.toml" | cut -c1-12)"
 if [ ! -f "$STAMP" ]; then
-  echo "[setup] creating $VENV and installing ddp116 with numpy, pytest and matplotlib (once)..." >&2
+  echo "[setup] creating $VENV and installing ddp116 with numpy, pytest, ruff and matplotlib (once)..." >&2
   python3 -m venv "$VENV"
   LOG="$VENV/install.log"
   if ! { "$VENV/bin/python" -m pip install --upgrade pip &&

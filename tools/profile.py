@@ -10,7 +10,6 @@ Cycles are exact; the instruction column counts a skipped device-wait loop once.
 """
 from __future__ import annotations
 
-import argparse
 import bisect
 import sys
 

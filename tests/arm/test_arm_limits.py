@@ -1,7 +1,6 @@
 """Limit switches against a DAP program: a set point beyond the travel drives the
 axis onto its switch, where it stops with the error still showing; a set point back
 inside the travel moves it off again."""
-import numpy as np
 import pytest
 
 from manipulator_model import constants as C

@@ -2,7 +2,7 @@
 import pytest
 
 from asm_helpers import asm, card
-from assembler.opcodes import OPCODES, DDP116, DDP416, H316, DDP516
+from assembler.opcodes import OPCODES, H316, DDP516
 
 NOT_ON_116 = ["STX", "LDX", "DLD", "DST", "DAD", "DSB", "CAR", "CAL", "ICL", "ICR", "ICA",
               "DBL", "SGL", "INK", "OTK"]

@@ -8,7 +8,6 @@ commit it with the change that moved the numbers, so the diff shows in review.
 """
 from __future__ import annotations
 
-import json
 import os
 import sys
 from pathlib import Path

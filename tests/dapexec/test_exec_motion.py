@@ -11,7 +11,6 @@ import numpy as np
 import pytest
 
 from manipulator_model import constants as C
-from manipulator_model import kinematics as K
 
 AXES = ("SP", "EP", "WP", "SR", "X", "Y", "Z")
 COUNT = np.array([a.scal_units / 512 for a in C.AXIS_TABLE])

@@ -9,7 +9,6 @@ file; commit it with the change that moved the numbers.
 """
 from __future__ import annotations
 
-import json
 import os
 import sys
 from pathlib import Path

@@ -1,7 +1,6 @@
 """dap_src/tables/install.dap is generated from manipulator_model/constants.py by
 tools/gen_tables.py and must equal the generator's output (so the DAP tables
 cannot drift from the plant, the kinematics and the GPI model)."""
-from fractions import Fraction
 
 import pytest
 
