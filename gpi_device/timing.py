@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from decimal import Decimal
 
+from emulator import isa
 from manipulator_model import constants as _C
 
 # --- report-given values ---------------------------------------------------------
@@ -18,10 +19,10 @@ MUX_PERIOD_US = 5.0          # 200 kHz multiplexer clock (section 2.8)
 CC_CLOCK_PERIOD_US = 1e6 / _C.MODE_CLOCK_HZ  # the 20 cps clock admitting Computer Control
 RULE1_WAIT_US = 10.0         # section 2.8 rule 1: wait 10 us after INA/OTA
 # OCP, SKS, INA and OTA take 2 cycles; the CPU calls the device with clock.now at the
-# end of the instruction (emulator/cpu.py).  Rule 1 is measured from the INA/OTA's
+# end of the instruction (emulator/core.py).  Rule 1 is measured from the INA/OTA's
 # transfer to the *start* of the OCP instruction: that is the instant up to which
 # the CPU has dispatched the multiplexer's events when the OCP acts.
-IO_INSTRUCTION_HALF_CYCLES = 4
+IO_INSTRUCTION_HALF_CYCLES = isa.FETCH + isa.IO_EXTRA
 
 # --- our choices (docs/gpi.md, "Timing choices") -----------------------------------
 # "After a slight delay, the axis counter is incremented": 4 us after the leading
