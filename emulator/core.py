@@ -21,6 +21,8 @@ disagree are decided in docs/emulator.md (one place), and marked "choice" below.
 from __future__ import annotations
 
 from . import isa as ISA
+from .divide import USUAL_STEPS as USUAL_DIV_STEPS
+from .divide import divide as hsa_divide
 
 INDIRECT = ISA.INDIRECT                      # per indirect level
 IO_COST = ISA.FETCH + ISA.IO_EXTRA           # OCP SKS INA OTA SMK OTK
@@ -47,6 +49,7 @@ def build(cfg, M, bus, clock, devtab, ic):
     xmask = pmask & 0o37777
     tables = {}
     T = None
+    div_base = model.div_extra - USUAL_DIV_STEPS    # DIV: fetch + this + the steps
     fx = 0                  # I/O that acts on a device (OCP, INA/OTA taken, SMK, OTK)
     loop_seen = -1          # count_loop: the IRS of a delay loop seen once this run
     # wait_loop: the I/O that did not skip (wl_hit), and the state after the last time
@@ -109,23 +112,9 @@ def build(cfg, M, bus, clock, devtab, ic):
     # ------------------------------------------------------------ arithmetic aids
     def divide(m):
         nonlocal A, B, C, SC
-        a = A - ((A & 0x8000) << 1)
-        dividend = a * 32768 + (B & 0x7FFF)
-        d = m - ((m & 0x8000) << 1)
-        extra = model.div_extra + (1 if (dividend < 0 and not cfg.div_fixed) else 0)
-        if d == 0:
-            C = 1
-            return extra
-        q = abs(dividend) // abs(d)
-        if (dividend < 0) != (d < 0):
-            q = -q
-        if q >= 32768 or q < -32767:     # choice: hardware rule, -32768 overflows
-            C = 1
-            return extra
-        r = dividend - q * d
-        A = q & 0xFFFF; B = r & 0xFFFF; C = 0
+        A, B, C, steps = hsa_divide(A, B, m)
         SC = B & 0o77           # the hardware's E register ends holding B
-        return extra
+        return div_base + steps
 
     def dpadd(ea, sign):
         nonlocal A, B, C, SC

@@ -20,7 +20,6 @@ class CPUConfig:
         self.illegal = illegal              # "stop" (default) or "nop"
         self.idle_skip = idle_skip
         self.protect_keyin = model.protect_keyin if protect_keyin is None else protect_keyin
-        self.div_fixed = not model.full_516  # DDP-116: DIV a fixed 10 cycles
 
 
 class CPU:

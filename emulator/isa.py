@@ -35,7 +35,7 @@ MR = {
     0o13: ("IMA", 4),
     0o15: ("STX", 2),   # tag bit 0; with tag 1 the same field is LDX
     0o16: ("MPY", 9),
-    0o17: ("DIV", 19),  # 516 model: 19 (20 for a negative dividend); DDP-116: see Model
+    0o17: ("DIV", 19),  # 316/516, +1 with a second correction step (divide.py); see Model
 }
 LDX_EXTRA = 4
 DP_EXTRA = 2       # double-precision LDA/STA/ADD/SUB: one more cycle
@@ -110,12 +110,13 @@ class Model:
     has_ext: bool = False           # EXA/DXA extended addressing
     full_516: bool = False          # LDX/STX, byte ops, DP mode, INK/OTK, gate-model group A
     protect_keyin: bool = False     # stores to '1-'17 ignored
-    div_extra: int = 19             # half-cycles beyond fetch+operand
+    div_extra: int = 19             # DIV beyond the fetch; +1 for a second correction
     has_rtc: bool = False
 
 
 MODELS = {
-    # Case's DDP-116: 1.72 us cycle, 8K, HSA installed; DIV about 17 us -> 10 cycles.
+    # Case's DDP-116: 1.72 us cycle, 8K, HSA installed; DIV about 17 us -> 10 cycles
+    # (10.5 with a second correction step; docs/emulator.md).
     "ddp116": Model("ddp116", 1.72, 8192, has_hsa=True, has_ext=False, full_516=False,
                     protect_keyin=False, div_extra=18, has_rtc=False),
     "h316": Model("h316", 1.60, 32768, has_hsa=True, has_ext=True, full_516=True,

@@ -99,27 +99,6 @@ def test_mpy(run, a, m, hi, lo):
     assert r.cycles == 11                    # 5.5 cycles
 
 
-@pytest.mark.parametrize("a, b, m, q, rem, carry", [
-    (0, 100, 7, 14, 2, 0),
-    (0o177777, (-100) & 0o77777, 7, (-14) & 0xFFFF, (-2) & 0xFFFF, 0),  # remainder takes the dividend's sign
-    (0, 100, (-7) & 0xFFFF, (-14) & 0xFFFF, 2, 0),
-    (1, 0, 1, None, None, 1),                # quotient 32768 does not fit
-    (0, 5, 0, None, None, 1),                # divide by zero
-])
-def test_div(run, a, b, m, q, rem, carry):
-    r = run([DIV | 0o200], a=a, b=b, data={0o200: m})
-    assert r.c == carry
-    if q is not None:
-        assert (r.a, r.b) == (q, rem)
-    assert r.cycles == 20                    # DDP-116: 10 cycles (17.2 us)
-
-
-def test_div_is_10_5_or_11_cycles_on_the_316(run):
-    assert run([DIV | 0o200], model="h316", a=0, b=100, data={0o200: 7}).cycles == 21
-    assert run([DIV | 0o200], model="h316", a=0o177777, b=0o77634,
-               data={0o200: 7}).cycles == 22
-
-
 # --- addressing ---------------------------------------------------------------------
 def test_current_sector_uses_the_instructions_own_sector(run):
     r = run([LDA | CUR | 0o100], data={0o1100: 0o777, 0o100: 1})

@@ -1,4 +1,6 @@
 """Standard interrupt through '63, the ENB delay, the START button."""
+import pytest
+
 from emulator.io import Device
 from emulator.machine import Machine
 
@@ -117,3 +119,23 @@ def test_start_pressed_during_a_hlt_continues():
     m.clock.at(0, m.cpu.press_start)
     assert m.cpu.run(100_000) == "HLT"
     assert m.memory[0o600] == 1 and m.cpu.p == 0o1003
+
+
+@pytest.mark.parametrize("clear, interrupted", [(False, True), (True, False)])
+def test_master_clear_forgets_a_latched_start_request(clear, interrupted):
+    # START pressed and released while a program runs with interrupts off: the
+    # request is latched; a master clear drops it, so a later ENB is not interrupted
+    m = Machine("ddp116")
+    m.deposit(0o1000, [0o003000])            # JMP *
+    m.clock.at(100, m.cpu.press_start)
+    m.cpu.p = 0o1000
+    m.cpu.run(5_000)
+    if clear:
+        m.master_clear()
+    m.deposit(0o63, [0o500])
+    m.deposit(0o500, [0, HLT])
+    m.deposit(0o1000, [ENB, 0o003001, HLT])  # ENB; JMP *
+    m.cpu.p = 0o1000
+    m.cpu.run(m.cpu.cycles + 10_000)
+    assert (m.memory[0o500] != 0) == interrupted
+    assert m.cpu.stop_reason == ("HLT" if interrupted else "limit")
