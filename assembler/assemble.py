@@ -15,7 +15,7 @@ from . import listing as lst
 from . import objtape as ot
 from .cards import Card, read_cards
 from .diagnostics import Diagnostic
-from .constants import ConversionError
+from .constants import ConversionError, is_digits
 from .expr import Value, evaluate
 from .instructions import MachineOps
 from .opcodes import (DDP116, IO, MACHINE_CONFIG, MACHINE_TITLE, MACHINES, MR, OPCODES,
@@ -102,6 +102,7 @@ class Assembler(PseudoOps, MachineOps):
             self.file_ends.add(len(self.cards))
         self.symtab = SymbolTable()
         self.pools: list[tuple[int, bool, list[int]]] = []
+        self.pool_offsets: dict[int, dict[int, int]] = {}   # pass 2: value -> offset
         self.order = TableOrder()               # DAP's entry order (pools, undefined cells)
         self.entry_decls: list[tuple[str, str]] = []
         self.first_fin: int | None = None        # statement index of the first FIN
@@ -262,7 +263,7 @@ class Assembler(PseudoOps, MachineOps):
         if not name:
             return
         card = self.card
-        if name.isdigit():
+        if is_digits(name):
             self.flag("L", 1, f"{name!r}: a label made of digits is a number, not a symbol")
             return
         if any(c in "+-,=" for c in name):
@@ -271,7 +272,7 @@ class Assembler(PseudoOps, MachineOps):
                 if c in "+-,=":
                     name = name[:i]
                     break
-            if not name or name.isdigit():
+            if not name or is_digits(name):
                 return
         where = (card.file, card.line)
         if self.pass_no == 1:

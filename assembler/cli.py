@@ -7,13 +7,16 @@ Each FILE is its own program (DAP-16 assembled one card deck at a time); with
 Exit status 0 only when there are no errors; with errors the object/image is
 not written (and a stale one of the same name is removed), so nothing can be
 mistaken for good output.  The listing is always written when asked for,
-because it is where DAP's flags are shown.
+because it is where DAP's flags are shown.  Outputs go through a temporary file
+and a rename (tools/outfiles.py) and never replace an input file.
 """
 from __future__ import annotations
 
 import argparse
 import os
 import sys
+
+from tools.outfiles import UserError, check_not_input, write_atomic
 
 from .build import assemble_each, link_parts
 from .linker import LinkError, write_map
@@ -85,6 +88,27 @@ def main(argv: list[str] | None = None) -> int:
     if argv and argv[0] == "asm" and not os.path.exists("asm"):
         argv = argv[1:]
     args = _parser().parse_args(argv)
+    try:
+        return _run(args)
+    except UserError as e:
+        print(f"ddp116 asm: {e}", file=sys.stderr)
+        return 2
+
+
+def _outputs(args, out: str, inputs: list[str]) -> None:
+    """Refuse, before any work, an output that would destroy an input."""
+    try:
+        check_not_input(out, inputs, "output")
+    except UserError as e:
+        raise UserError(f"{e}{'' if args.output else '; give -o'}") from None
+    for option, name in (("listing", getattr(args, "listing", None)), ("map", args.map)):
+        if name and name != "-":
+            check_not_input(name, inputs + [out], option)
+
+
+def _run(args) -> int:
+    out = args.output or os.path.splitext(args.files[0])[0] + SUFFIX[args.format]
+    _outputs(args, out, args.files)
     origin = None
     if args.origin is not None:
         try:
@@ -106,16 +130,14 @@ def main(argv: list[str] | None = None) -> int:
         for d in r.diagnostics:
             print(d, file=sys.stderr)
     if args.listing:
-        with open(args.listing, "w", encoding="latin-1") as f:
-            f.write("".join(r.listing for r in results))
-    out = args.output or os.path.splitext(args.files[0])[0] + SUFFIX[args.format]
+        write_atomic(args.listing, "".join(r.listing for r in results), what="listing")
     errors = sum(len(r.errors) for r in results)
     flags = sum(r.flag_count for r in results)
     warnings = sum(len(r.warnings) for r in results)
     size = sum(r.size for r in results)
     if errors:
-        if os.path.exists(out):
-            os.remove(out)
+        if os.path.isfile(out):
+            os.remove(out)          # stale output of an earlier run (never an input: checked)
         print(f"ddp116 asm: {_plural(errors, 'error')} ({_plural(flags, 'DAP flag')}); "
               f"{out} not written", file=sys.stderr)
         return 1
@@ -135,14 +157,12 @@ def main(argv: list[str] | None = None) -> int:
         except SlstError as e:
             print(f"ddp116 asm: {e}", file=sys.stderr)
             return 1
-    with open(out, "wb") as f:
-        f.write(data)
+    if args.map and image is None:
+        print("ddp116 asm: --map needs --format slst or image", file=sys.stderr)
+        return 2
+    write_atomic(out, data)
     if args.map:
-        if image is None:
-            print("ddp116 asm: --map needs --format slst or image", file=sys.stderr)
-            return 2
-        with open(args.map, "w") as f:
-            f.write(write_map(image))
+        write_atomic(args.map, write_map(image), what="map")
     print(f"{out}: {size} words ({size:o} octal), {_plural(warnings, 'warning')}")
     return 0
 
@@ -168,6 +188,16 @@ def _link_parser() -> argparse.ArgumentParser:
 
 def link_main(argv: list[str]) -> int:
     args = _link_parser().parse_args(argv)
+    try:
+        return _link(args)
+    except UserError as e:
+        print(f"ddp116 link: {e}", file=sys.stderr)
+        return 2
+
+
+def _link(args) -> int:
+    out = args.output or os.path.splitext(args.objects[0])[0] + SUFFIX[args.format]
+    _outputs(args, out, args.objects)
     options = {}
     try:
         if args.origin is not None:
@@ -190,14 +220,11 @@ def link_main(argv: list[str]) -> int:
     except (LinkError, ObjectTapeError, SlstError) as e:
         print(f"ddp116 link: {e}", file=sys.stderr)
         return 1
-    out = args.output or os.path.splitext(args.objects[0])[0] + SUFFIX[args.format]
-    with open(out, "wb") as f:
-        f.write(data)
+    write_atomic(out, data)
     if args.map == "-":
         sys.stdout.write(write_map(image))
     elif args.map:
-        with open(args.map, "w") as f:
-            f.write(write_map(image))
+        write_atomic(args.map, write_map(image), what="map")
     size = len(image.program_addresses())
     print(f"{out}: {size} words ({size:o} octal), start "
           f"{'none' if image.start is None else format(image.start, '06o')}")

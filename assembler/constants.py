@@ -14,8 +14,22 @@ from fractions import Fraction
 BLANK_PAIR = 0o120240          # two blanks, DAP's value for a bad text literal
 
 _DECIMAL = re.compile(
-    r"([+-]?)(\d*\.?\d*)(?:E([+-]?\d+))?(?:B([+-]?\d+))?$")
-_DECIMAL_BE = re.compile(r"([+-]?)(\d*\.?\d*)B([+-]?\d+)E([+-]?\d+)$")
+    r"([+-]?)(\d*\.?\d*)(?:E([+-]?\d+))?(?:B([+-]?\d+))?$", re.ASCII)
+_DECIMAL_BE = re.compile(r"([+-]?)(\d*\.?\d*)B([+-]?\d+)E([+-]?\d+)$", re.ASCII)
+
+
+def is_digits(text: str) -> bool:
+    """Decimal digits 0-9 only (str.isdigit() also takes the Latin-1 superscripts,
+    which int() then refuses)."""
+    return text.isascii() and text.isdigit()
+
+
+# Exponents beyond these cannot give a representable word whatever the mantissa (a
+# card holds at most 61 digits; a float's exponent is 2**-128..2**127): the value is
+# decided without the exact power, which for E99999999 would take minutes (choice:
+# the word is 0, flagged C; a B scale so large that the value is below 1 gives 0)
+MAX_E10 = 1000
+MAX_BSCALE = 4000
 
 
 class ConversionError(Exception):
@@ -49,7 +63,7 @@ def _float_words(x: Fraction) -> list[int]:
         e += 1
     while m < Fraction(2) ** (e - 1):
         e -= 1
-    frac23 = (m * 2 ** (23 - e)).__floor__()
+    frac23 = (m * Fraction(2) ** (23 - e)).__floor__()      # exact: no float on the way
     exp = e + 128
     pattern = ((exp & 0xFF) << 23) | frac23
     if x < 0:
@@ -78,24 +92,41 @@ def parse_decimal(item: str) -> tuple[str, list[int]]:
         sign, mant, bscale, exp10 = m.groups()
     if not mant or mant == ".":
         raise ConversionError("VC", f"malformed decimal constant {item!r}")
-    x = Fraction(mant) * (Fraction(10) ** int(exp10 or 0))
+    is_float = bscale is None and ("." in mant or exp10 is not None)
+    e10, b = _exponent(exp10, MAX_E10), _exponent(bscale, MAX_BSCALE)
+    if abs(e10) > MAX_E10 or abs(b) > MAX_BSCALE:
+        huge = e10 > MAX_E10 or b < -MAX_BSCALE
+        if bscale is not None and not huge:
+            return "fixed", [0]                     # far below one unit: truncates to 0
+        raise ConversionError("C", f"{item}: exponent out of range",
+                              [0, 0] if is_float else [0])
+    x = Fraction(mant) * (Fraction(10) ** e10)
     negative = sign == "-"
     if bscale is not None:
-        mag = (x * Fraction(2) ** (15 - int(bscale))).__floor__()
+        mag = (x * Fraction(2) ** (15 - b)).__floor__()
         if mag > 0o77777 and not (negative and mag == 0o100000):
             # the original keeps the top 15 bits (its value is normalised) and flags C
-            while mag > 0o77777:
-                mag >>= 1
+            mag >>= mag.bit_length() - 15
             raise ConversionError("C", f"{item} overflows the scaled word",
                                   [(-mag if negative else mag) & 0xFFFF])
         return "fixed", [(-mag if negative else mag) & 0xFFFF]
-    if "." in mant or exp10 is not None:
+    if is_float:
         return "float", _float_words(-x if negative else x)
     n = int(mant)
     value = -n if negative else n
     if not -32768 <= value <= 32767:
         raise ConversionError("C", f"{item} is outside -32768..32767", [0o100000])
     return "int", [value & 0xFFFF]
+
+
+def _exponent(digits: str | None, limit: int) -> int:
+    """An exponent or scale as a number; one past ``limit`` (signed) when larger."""
+    if digits is None:
+        return 0
+    body = digits.lstrip("+-").lstrip("0")
+    if len(body) > len(str(limit)) or int(body or 0) > limit:
+        return -(limit + 1) if digits.startswith("-") else limit + 1
+    return int(digits)
 
 
 def dec_words(item: str) -> list[int]:
@@ -150,7 +181,7 @@ def literal_word(text: str) -> int:
         return oct_word(text)
     if text[:1] == "$":
         return hex_word(text)
-    if text[:1].isdigit() or text[:1] in "+-.":
+    if is_digits(text[:1]) or text[:1] in "+-.":
         return dec_words(text)[0]
     raise ConversionError("C", f"symbolic literal ={text} is not supported by DAP-16; "
                           "use a DAC constant", [BLANK_PAIR])
@@ -163,7 +194,7 @@ def bci_words(variable: str) -> tuple[list[int], int]:
     """
     field_ = variable[:61]                                  # columns 12-72
     k = 0
-    while k < len(field_) and field_[k].isdigit():
+    while k < len(field_) and is_digits(field_[k]):
         k += 1
     count, rest = field_[:k], field_[k + 1:]    # the original skips any separator
     if not count:

@@ -66,7 +66,7 @@ def parse_number(term: str, ev: Evaluation) -> int | str | None:
             n &= 0o177777
         return n
     if all(c in DEC_DIGITS for c in term):
-        n = int(term)
+        n = int(term) if len(term) <= 6 else 32768      # int() of thousands of digits is slow
         if n > 32767:
             ev.flag("C", f"decimal constant {term} is above 32767 (DAP makes it '100000)")
             n = 0o100000

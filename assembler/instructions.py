@@ -64,8 +64,13 @@ class MachineOps:
             return 0, False
         if self.pool_no < len(self.pools):
             base, rel, values = self.pools[self.pool_no]
-            if w in values:
-                return base + values.index(w), rel
+            offsets = self.pool_offsets.get(self.pool_no)
+            if offsets is None:             # a dict, not values.index: pools can be long
+                offsets = self.pool_offsets[self.pool_no] = {}
+                for k, v in enumerate(values):
+                    offsets.setdefault(v, k)
+            if w in offsets:
+                return base + offsets[w], rel
         self.flag("P", 12, "literal pool differs between passes")
         return 0, False
 

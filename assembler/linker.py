@@ -468,11 +468,9 @@ def read_image(text: str) -> Image:
             raise ValueError(f"image line {n}: {msg}: {raw!r}")
 
         def octal(s):
-            try:
-                v = int(s, 8)
-            except ValueError:
+            if not s or s.strip("01234567"):        # int() would take -1, 0_0, +7
                 bad(f"bad octal number {s!r}")
-            return v
+            return int(s, 8)
         if ended:
             bad("text after END")
         if not seen_magic:

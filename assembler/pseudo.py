@@ -8,7 +8,8 @@ the oracle tests), including its quirks.
 from __future__ import annotations
 
 from . import listing as lst
-from .constants import ConversionError, bci_words, dbp_words, dec_words, hex_word, oct_word
+from .constants import (ConversionError, bci_words, dbp_words, dec_words, hex_word, is_digits,
+                        oct_word)
 from .expr import SYMBOL_LENGTH, Value
 from .opcodes import CONFIG_PSEUDO, OPCODES
 from .symbols import COMMON, EQU, EXT, LABEL, SET, UNDEF, Symbol
@@ -58,12 +59,18 @@ class PseudoOps:
             self.flag("R", 12, f"{op} count must be absolute")
         if val.ext:
             self.flag("E", 12, f"{op} count cannot be external")
+        if val.value & 0xFFFF > 0o77777:
+            self.flag("V", 12, f"{op} count '{val.value & 0xFFFF:o} is negative or beyond the "
+                      "address space")
         return val.value & 0o77777
 
     def op_ORG(self, idx):
         self.define_label()
         val, undef = (self.expr(self.card.operand, undefined_flag="V") if self.card.operand
                       else (Value(), False))    # an empty field is ORG 0 in the original
+        if val.value & 0xFFFF > 0o77777:
+            self.flag("V", 12, f"ORG '{val.value & 0xFFFF:o} is beyond the 15-bit address "
+                      f"space (it would wrap to '{val.value & 0o77777:o})")
         self.loc = val.value & 0o77777
         if self.p2:
             self.obj.origin(self.loc)
@@ -291,7 +298,7 @@ class PseudoOps:
     def _decimal_or_expression(self, item: str, convert, pad: int) -> list[int]:
         """DEC/DBP item: a number, or (as the original does) an expression when it
         starts with a letter -- a lone symbol is then flagged C, `Y+1` is not."""
-        if item[:1].isdigit() or item[:1] in "+-.":
+        if is_digits(item[:1]) or item[:1] in "+-.":
             return convert(item)
         before = len(self.line_msgs)
         seen = {m[0] for m in self.line_msgs}
@@ -333,11 +340,11 @@ class PseudoOps:
         word = total = 0
         for i in range(0, len(parts) - 1, 2):
             w_text, v_text = parts[i], parts[i + 1]
-            if not w_text.isdigit():
+            if not is_digits(w_text):
                 self.flag("V", 12, f"VFD width {w_text!r} must be a decimal number "
                           "(type letters are not supported)")
                 continue
-            width = int(w_text)
+            width = int(w_text) if len(w_text) <= 3 else 999   # any width over 16 is flagged
             val, _ = self.expr(v_text) if v_text else (Value(), False)
             if total + width > 16:
                 self.flag("C", 12, "VFD fields exceed 16 bits")
@@ -359,6 +366,9 @@ class PseudoOps:
         self.define_label()
 
     def _reserve(self, n: int) -> None:
+        if self.loc + n > 0o100000:
+            self.flag("V", 12, f"{self.card.op} of {n} words from '{self.loc:o} runs past "
+                      "'77777")
         self.show_loc = self.loc
         self._track(self.loc, n)
         self.loc = (self.loc + n) & 0o77777

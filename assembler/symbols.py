@@ -7,6 +7,7 @@ does).  SET symbols may be redefined freely.  Externals keep their full
 """
 from __future__ import annotations
 
+import heapq
 from dataclasses import dataclass, field
 
 LABEL = "label"      # location-field label (or ORG/BES/COMN label)
@@ -94,20 +95,52 @@ class TableOrder:
 
     def __init__(self) -> None:
         self.slots: list[tuple | None] = []     # oldest (highest address) first; None = hole
+        # indexes that keep every operation near constant time (4,000 literals took
+        # seconds with list scans): holes as a max-heap of positions (stale ones are
+        # skipped), entry -> positions, name -> positions of its references, and
+        # pool -> positions of its literals
+        self._holes: list[int] = []
+        self._at: dict[tuple, set[int]] = {}
+        self._refs: dict[str, set[int]] = {}
+        self._lits: dict[int, set[int]] = {}
+
+    def _keys(self, e: tuple):
+        yield self._at, e
+        if e[0] == "lit":
+            yield self._at, e[:3]
+            yield self._lits, e[1]
+        elif e[0] in ("ref", "dac"):
+            yield self._refs, e[1]
+
+    def _set(self, i: int, entry: tuple | None) -> None:
+        old = self.slots[i]
+        if old is not None:
+            for index, key in self._keys(old):
+                index[key].discard(i)
+        self.slots[i] = entry
+        if entry is None:
+            heapq.heappush(self._holes, -i)
+        else:
+            for index, key in self._keys(entry):
+                index.setdefault(key, set()).add(i)
 
     def _put(self, entry: tuple, hole: bool = True) -> None:
-        if hole:
-            for i in range(len(self.slots) - 1, -1, -1):
-                if self.slots[i] is None:
-                    self.slots[i] = entry
-                    return
-        self.slots.append(entry)
+        while hole and self._holes:
+            i = -heapq.heappop(self._holes)
+            if self.slots[i] is None:
+                self._set(i, entry)
+                return
+        self.slots.append(None)
+        self._set(len(self.slots) - 1, entry)
+
+    def _has(self, entry: tuple) -> bool:
+        return bool(self._at.get(entry))
 
     def literal(self, pool: int, value: int, shared: bool = True) -> None:
         """A literal in an MR instruction (shared per value) or a DAC (a new entry
         each time, as DAC references)."""
         entry = ("lit", pool, value, shared)
-        if not shared or entry not in self.slots:
+        if not shared or not self._has(entry):
             self._put(entry)
 
     def reference(self, names: list[str], offset: int, shared: bool,
@@ -120,7 +153,7 @@ class TableOrder:
             return
         if len(names) == 1 and shared:
             entry = ("ref", names[0], offset & 0xFFFF)
-            if entry not in self.slots:
+            if not self._has(entry):
                 self._put(entry)
             return
         # DAC, or several undefined symbols: a new entry each time, and the
@@ -137,21 +170,20 @@ class TableOrder:
         self._put(("sym", name))
 
     def _drop_refs(self, name: str) -> None:
-        for i, e in enumerate(self.slots):
-            if e is not None and e[0] in ("ref", "dac") and e[1] == name:
-                self.slots[i] = None
+        for i in list(self._refs.get(name, ())):
+            self._set(i, None)
 
     def dump_pool(self, pool: int) -> list[int]:
         """FIN/END: the pool's values in address order."""
         values = []
-        for i in range(len(self.slots) - 1, -1, -1):
+        for i in sorted(self._lits.get(pool, ()), reverse=True):
             e = self.slots[i]
-            if e is not None and e[0] == "lit" and e[1] == pool:
-                values.append(e[2])
-                for j, f in enumerate(self.slots):      # its other (DAC) entries go too
-                    if f is not None and f[:3] == e[:3]:
-                        self.slots[j] = None
-                self._put(("deflit", pool, e[2]))
+            if e is None or e[0] != "lit":
+                continue                                # an earlier value's DAC entry
+            values.append(e[2])
+            for j in list(self._at[e[:3]]):             # its other (DAC) entries go too
+                self._set(j, None)
+            self._put(("deflit", pool, e[2]))
         return values
 
     def undefined(self) -> list[str]:

@@ -23,7 +23,7 @@ class Machine:
         if model not in isa.MODELS:
             raise ValueError(f"unknown machine {model!r}; choose from {', '.join(isa.MODELS)}")
         self.model = isa.MODELS[model]
-        words = memory_words or self.model.memory_words
+        words = self.model.memory_words if memory_words is None else memory_words
         if words not in isa.MEMORY_SIZES:
             raise ValueError(f"memory must be one of {', '.join(map(str, isa.MEMORY_SIZES))} words")
         self.clock = Clock(self.model.cycle_us)

@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 
 from . import isa
+from .devices.tape import TapeError, read_tape_file
 from .machine import Machine
 from .symbols import Symbols
 
@@ -57,6 +58,14 @@ def parse_number(text: str) -> int:
     return -v if neg else v
 
 
+def parse_word(text: str) -> int:
+    """A value for a 16-bit register or memory word: -'100000 to '177777."""
+    v = parse_number(text)
+    if not -0o100000 <= v <= 0o177777:
+        raise MonitorError(f"{text.strip()} does not fit in a 16-bit word")
+    return v & 0xFFFF
+
+
 def octal(word: int) -> str:
     return f"{word & 0xFFFF:06o}"
 
@@ -80,6 +89,7 @@ class Monitor:
         self.limit: int | None = None
         self.breakpoints: set[int] = set()
         self.trace_file = None
+        self.script: Path | None = None     # the script being run: never written over
         self.quit = False
         self.tty_column = 0
         self.extra_help: list[str] = []
@@ -147,14 +157,19 @@ class Monitor:
         except (ValueError, KeyError, IndexError) as e:
             self.say(f"?{type(e).__name__}: {e}")
 
-    def run_script(self, path) -> None:
+    def run_script(self, path, text: str | None = None) -> None:
+        """Run the script at ``path`` (``text``: its contents, already read); the
+        outputs are finished however it ends (Ctrl-C included)."""
         path = Path(path)
         self.base = path.resolve().parent
-        for line in path.read_text().splitlines():
-            if self.quit:
-                break
-            self.execute(line)
-        self.finish()
+        self.script = path
+        try:
+            for line in (path.read_text() if text is None else text).splitlines():
+                if self.quit:
+                    break
+                self.execute(line)
+        finally:
+            self.finish()
 
     def finish(self):
         self._tty_newline()
@@ -189,6 +204,8 @@ class Monitor:
             if text.strip()[:1].isalpha():
                 raise MonitorError(f"not a number or label: {text.strip()!r}")
             addr = parse_number(text)
+        if not 0 <= addr < len(self.m.memory):
+            raise MonitorError(f"address {text.strip()} outside memory")
         return addr
 
     def where(self, addr: int) -> str:
@@ -226,15 +243,29 @@ class Monitor:
         path, ascii_mode = self._file(arg)
         if not path.exists():
             raise MonitorError(f"no such file: {path}")
+        try:
+            read_tape_file(path)            # a directory, /dev/zero: refused now
+        except TapeError as e:
+            raise MonitorError(str(e)) from None
         self.m.ptr.mount_file(path, ascii_mode)
 
-    def c_ptp(self, arg):
+    def _output(self, arg) -> Path:
+        """A file to write: never the script or the tape in the reader."""
         path, _ = self._file(arg)
-        self.m.ptp.attach_file(path)
+        inputs = [self.script, self.m.ptr.tape.name if self.m.ptr.tape else None,
+                  self.m.ptr.pending_mount[0] if self.m.ptr.pending_mount else None]
+        for name in inputs:
+            if name and path.exists() and Path(name).exists() and path.samefile(name):
+                raise MonitorError(f"{path} is an input of this run; not written over")
+        if path.is_dir():
+            raise MonitorError(f"{path} is a directory")
+        return path
+
+    def c_ptp(self, arg):
+        self.m.ptp.attach_file(self._output(arg))
 
     def c_lpt(self, arg):
-        path, _ = self._file(arg)
-        self.m.lpt.attach_file(path)
+        self.m.lpt.attach_file(self._output(arg))
 
     def c_type(self, arg):
         self.m.asr.type(arg.encode().decode("unicode_escape"))
@@ -288,6 +319,8 @@ class Monitor:
 
     def c_sbi(self, arg):
         delay = parse_number(arg) if arg else 0
+        if delay < 0:
+            raise MonitorError("sbi N: N half-cycles from now, not a negative number")
         clock = self.m.clock
         clock.at(self.m.cpu.cycles + delay, self.m.cpu.press_start, "START button")
 
@@ -303,7 +336,14 @@ class Monitor:
     def c_reg(self, name, arg):
         cpu = self.m.cpu
         if arg:
-            setattr(cpu, name, parse_number(arg))
+            value = parse_word(arg)
+            if name == "p":
+                value = self.address(arg)
+            elif name == "c":
+                value = parse_number(arg)
+                if value not in (0, 1):
+                    raise MonitorError("C is 0 or 1")
+            setattr(cpu, name, value)
             return
         v = getattr(cpu, name)
         self.say(f"{name.upper()}: {word_views(v)}")
@@ -326,7 +366,7 @@ class Monitor:
             addr = self.address(a)
             if not 0 <= addr < size:
                 raise MonitorError(f"address '{addr:o} outside memory")
-            self.m.deposit(addr, [parse_number(v)])
+            self.m.deposit(addr, [parse_word(v)])
             return
         lo, hi = self._range(arg)
         if not (0 <= lo <= hi < size):
@@ -355,8 +395,7 @@ class Monitor:
             self.trace_file.close()
             self.trace_file = None
         if arg and arg.lower() != "off":
-            path, _ = self._file(arg)
-            self.trace_file = open(path, "w")
+            self.trace_file = open(self._output(arg), "w")
 
     def c_time(self, arg):
         cpu = self.m.cpu

@@ -86,7 +86,8 @@ def main(argv=None) -> int:
     if entry is None:
         print(f"ddp116: unknown subcommand {argv[0]!r}; try 'ddp116 --help'", file=sys.stderr)
         return 2
-    return entry[0](argv[1:]) or 0
+    from tools.outfiles import run_command
+    return run_command(f"ddp116 {argv[0]}", entry[0], argv[1:])
 
 
 if __name__ == "__main__":

@@ -10,6 +10,7 @@ from emulator import isa
 from emulator.machine import Machine
 from emulator.monitor import HELP, Monitor
 from tools.boot import memory_words
+from tools.outfiles import read_text
 
 
 def build_parser():
@@ -53,7 +54,8 @@ def main(argv) -> int:
         if not path.exists():
             print(f"ddp116 monitor: no such script: {path}", file=sys.stderr)
             return 2
-        mon.run_script(path)
+        # Ctrl-C or SIGTERM: the outputs are finished, then tools.outfiles says so
+        mon.run_script(path, read_text(path, "script"))
         return 0
     return interactive(mon)
 

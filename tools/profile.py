@@ -14,6 +14,7 @@ import bisect
 import sys
 
 from tools.boot import BootError, Setup, build_parser as boot_parser
+from tools.outfiles import write_atomic
 
 
 class Profile:
@@ -116,8 +117,7 @@ def main(argv) -> int:
             devnull.close()
     text = prof.table(args.top)
     if args.output:
-        with open(args.output, "w") as f:
-            f.write(text + "\n")
+        write_atomic(args.output, text + "\n", inputs=args.program, what="--output")
     else:
         if setup.session.mid_line:
             print()          # the teletype stopped mid-line (at a prompt): table below it

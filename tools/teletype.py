@@ -26,7 +26,7 @@ class Session:
     def __init__(self, machine, monitor, *, speed: float | None = 1.0, lines=None,
                  prompt: str | None = None, transcript=None, out=None,
                  interactive: bool = True, max_seconds: float | None = None,
-                 escape_stops: bool = False):
+                 escape_stops: bool = False, stall_seconds: float | None = None):
         self.m = machine
         self.mon = monitor
         self.speed = speed
@@ -43,6 +43,9 @@ class Session:
         self.reason = ""
         self.mid_line = False               # the teletype's carriage is not at column 1
         self.escape_stops = escape_stops   # Ctrl-E ends run() (the monitor's own g/cont)
+        # scripted lines wait for the prompt; after this much machine time in input mode
+        # without output and without the prompt the program waits for something else
+        self.stall_seconds = stall_seconds
         machine.asr.on_print = self._print
 
     # --- teletype output -----------------------------------------------------------------
@@ -75,6 +78,15 @@ class Session:
                 len(asr.printed) != self.fed_at_output
         quiet = self.m.clock.us(QUIET_S * 1e6)
         return not asr.output_mode and self.m.cpu.cycles - self.last_output >= quiet
+
+    def stalled(self) -> bool:
+        """Lines wait for a prompt that a program quietly waiting for keys never prints."""
+        asr = self.m.asr
+        if (not self.lines or self.typing or self.stall_seconds is None or self.prompt is None
+                or asr.output_mode or asr.keys or asr.ready):
+            return False
+        quiet = self.m.clock.us(self.stall_seconds * 1e6)
+        return self.m.cpu.cycles - self.last_output >= quiet and not self.waiting_for_input()
 
     def _feed(self) -> None:
         """A line is started when the program waits for input; its keys (and the
@@ -128,6 +140,9 @@ class Session:
                     wall0, mach0 = time.monotonic(), m.seconds
             elif not self.lines and not self.typing and self.waiting_for_input():
                 self.reason = "script done"
+                break
+            elif self.stalled():
+                self.reason = "stalled"
                 break
             if self.speed is not None:
                 ahead = (m.seconds - mach0) / self.speed - (time.monotonic() - wall0)

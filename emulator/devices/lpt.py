@@ -28,6 +28,8 @@ class LinePrinter(Device):
         self.line_time_us = line_time_us
         self.text = bytearray()
         self.path = None
+        self.file = None
+        self.written = 0                # bytes of text already in the file
         self.reset_state()
 
     def attach(self, bus):
@@ -46,13 +48,19 @@ class LinePrinter(Device):
         self.reset_state()
 
     def attach_file(self, path):
-        self.path = path
+        """Print into ``path`` (emptied now; OSError leaves the printer as it was);
+        each line reaches the file as it is printed."""
+        f = open(path, "wb")
+        if self.file is not None:
+            self.file.close()
+        self.path, self.file, self.written = path, f, 0
         self.text = bytearray()
 
     def flush(self):
-        if self.path is not None:
-            with open(self.path, "wb") as f:
-                f.write(bytes(self.text))
+        if self.file is not None:
+            self.file.write(bytes(self.text[self.written:]))
+            self.file.flush()
+            self.written = len(self.text)
 
     @property
     def lines(self) -> list[str]:
@@ -77,6 +85,7 @@ class LinePrinter(Device):
         self.line[:] = b" " * COLUMNS
         self.busy = True
         self.start_timer(self.line_time, self._done, "LPT line")
+        self.flush()
 
     def _done(self):
         self.busy = False

@@ -2,16 +2,19 @@
 
 A punch has a finite reel: when ``capacity`` frames have been punched it stays not
 ready and says so once, instead of losing frames or growing without bound.
+An attached file receives each frame as it is punched, so a run that is stopped
+(Ctrl-C, SIGTERM, an error) keeps the tape punched so far.
 """
 from __future__ import annotations
 
 from pathlib import Path
 
 from ..io import Device
+from .tape import REEL_FRAMES
 
 FRAMES_PER_SECOND = 110.0
 WARMUP_S = 5.0            # AW's model of the punch motor start
-CAPACITY = 1_000_000      # frames on a reel (about 2,500 m of tape): choice
+CAPACITY = REEL_FRAMES    # frames on a reel
 
 
 class PaperTapePunch(Device):
@@ -25,6 +28,7 @@ class PaperTapePunch(Device):
         self.capacity = capacity
         self.frames = bytearray()
         self.path: Path | None = None
+        self.file = None                  # open file punched into, frame by frame
         self.full_reported = False
         self.reset_state()
 
@@ -42,15 +46,25 @@ class PaperTapePunch(Device):
         self.reset_state()
 
     def attach_file(self, path) -> None:
-        self.flush()
-        self.path = Path(path)
+        """Punch into ``path`` (emptied now); OSError leaves the punch as it was."""
+        self.attach_stream(open(path, "wb", buffering=0), path)
+
+    def attach_stream(self, f, path=None) -> None:
+        """Punch into an open binary file (unbuffered: each frame reaches it at once)."""
+        self.detach()
+        self.file = f
+        self.path = Path(path if path is not None else f.name)
         self.frames = bytearray()
-        self.path.write_bytes(b"")
         self.full_reported = False
 
+    def detach(self) -> None:
+        if self.file is not None:
+            self.file.close()
+        self.file = self.path = None
+
     def flush(self) -> None:
-        if self.path is not None:
-            self.path.write_bytes(bytes(self.frames))
+        if self.file is not None:
+            self.file.flush()
 
     @property
     def full(self) -> bool:
@@ -102,6 +116,8 @@ class PaperTapePunch(Device):
         if not self.ready:
             return False
         self.frames.append(a & 0o377)
+        if self.file is not None:
+            self.file.write(bytes((a & 0o377,)))
         self._set_ready(False)
         self.start_timer(self.frame_time, self._done, "PTP frame")
         return True

@@ -79,7 +79,11 @@ class PaperTapeReader(Device):
         if fn == 0:
             if self.pending_mount is not None:
                 path, ascii_mode = self.pending_mount
-                self.mount(TapeImage.from_file(path, ascii_mode))
+                try:
+                    self.mount(TapeImage.from_file(path, ascii_mode))
+                except ValueError as e:         # gone or grown since it was mounted
+                    self.mount(TapeImage(b"", str(path)))
+                    self.bus.warnings.append(f"paper tape reader: {e}")
             self.moving = True
             self._advance()
         elif fn == 1:

@@ -1,7 +1,30 @@
 """Paper tape images: one 8-bit frame per byte (the .ptp format)."""
 from __future__ import annotations
 
-from pathlib import Path
+#: Frames on a reel of paper tape (about 2,500 m at 10 frames an inch): the longest tape
+#: the reader takes and the punch punches (choice).  Bounds the reading of a file such
+#: as /dev/zero, which never ends.
+REEL_FRAMES = 1_000_000
+
+
+class TapeError(ValueError):
+    """A file that cannot be a tape (one line naming it)."""
+
+
+def read_tape_file(path, limit: int = REEL_FRAMES) -> bytes:
+    """The frames of a tape file, at most ``limit`` of them (TapeError beyond)."""
+    try:
+        with open(path, "rb") as f:
+            data = f.read(limit + 1)
+    except IsADirectoryError:
+        raise TapeError(f"{path} is a directory, not a tape") from None
+    except OSError as e:
+        raise TapeError(f"cannot read tape {path}: {e.strerror}") from None
+    except ValueError as e:                       # e.g. a NUL in the name
+        raise TapeError(f"cannot read tape {path!r}: {e}") from None
+    if len(data) > limit:
+        raise TapeError(f"{path} is longer than a reel of tape ({limit:,} frames)")
+    return data
 
 
 class TapeImage:
@@ -14,7 +37,7 @@ class TapeImage:
 
     @classmethod
     def from_file(cls, path, ascii_mode: bool = False) -> "TapeImage":
-        data = Path(path).read_bytes()
+        data = read_tape_file(path)
         if ascii_mode:
             data = ascii_to_tape(data)
         return cls(data, str(path))
