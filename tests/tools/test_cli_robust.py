@@ -139,11 +139,13 @@ def test_four_thousand_literals_each_point_at_their_value(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("argv", [["monitor", "{s}"], ["boot", "--ptr", "/dev/zero"],
-                                  ["boot", "/dev/zero"]])
+                                  ["boot", "{z}"]])
 def test_endless_tape_files_are_refused(tmp_path, capsys, argv):
     script = tmp_path / "s.txt"
     script.write_text("ptr /dev/zero\nq\n")
-    argv = [a.format(s=script) for a in argv]
+    zero = tmp_path / "zero.ptp"
+    zero.symlink_to("/dev/zero")
+    argv = [a.format(s=script, z=zero) for a in argv]
     if argv[0] == "boot":
         argv += ["--speed", "max", "--keys", "q"]
     ran = run(capsys, *argv)
@@ -236,8 +238,8 @@ def test_a_binary_image_gets_one_line(tmp_path, capsys):
     (["boot", "--transcript", "{d}/no/t.txt"], "cannot write --transcript"),
     (["boot", "--trajectory", "{d}/no/t.csv"], "cannot write --trajectory"),
     (["boot", "--ptp", "{d}/no/t.ptp"], "cannot write --ptp"),
-    (["boot", "--start", "zz"], "--start 'zz': not an address"),
-    (["boot", "--start", "'777777"], "outside the 8192 words"),
+    (["boot", "--start", "zz"], "--start: not a number or label"),
+    (["boot", "--start", "'777777"], "--start: address '777777 outside memory"),
     (["boot", "--keys", "\\x"], "--keys: bad escape"),
     (["boot", "--memory", "0"], "memory must be one of"),
     (["monitor", "--memory", "0"], "memory must be one of"),
