@@ -10,9 +10,10 @@ import pytest
 
 # ------------------------------------------------------------------ reference model
 def ref_parse(keys: str):
-    """The number INPT/IANG end up with, following the documented rules: optional
-    sign first, digits with at most one point, at least one digit, CR; anything
-    illegal types '/' and starts again at once.  Returns (Fraction, echo)."""
+    """The number INPT/IANG end up with, following the documented rules: blanks
+    and RETURNs before it skipped, optional sign first, digits with at most one
+    point, at least one digit, CR or a blank; anything illegal types '/' and starts
+    again at once.  Returns (Fraction, paper, the keys left)."""
     echo = ""
     i = 0
     while True:
@@ -20,14 +21,16 @@ def ref_parse(keys: str):
         while True:
             ch = keys[i]; i += 1
             echo += "\r\n" if ch == "\r" else ch
-            pos += 1
             ok = True
-            if ch == "\r":
-                if ndig:
+            if ch <= " ":
+                if not pos:
+                    continue                      # before the number: skipped
+                if ch in "\r " and ndig:
                     f = Fraction(int(frac[:4] or "0"), 10 ** len(frac[:4]))
                     return sign * (ipart + f), echo, keys[i:]
                 ok = False
             elif ch.isdigit():
+                pos += 1
                 ndig += 1
                 if point:
                     frac += ch
@@ -35,8 +38,10 @@ def ref_parse(keys: str):
                     ipart = ipart * 10 + int(ch)
                     ok = ipart <= 32767
             elif ch == "." and not point:
+                pos += 1
                 point = True
-            elif ch in "+-" and pos == 1:
+            elif ch in "+-" and pos == 0:
+                pos += 1
                 sign = -1 if ch == "-" else 1
             else:
                 ok = False
@@ -106,7 +111,7 @@ def test_inpt_scalings(tty, n):
         assert r.signed_a == round_away(Fraction(t) * 2 ** (15 - n)), (t, n)
 
 
-ILLEGAL = ["2.3.4\r5\r", "2-\r7\r", "--2\r3\r", "+\r1\r", ".\r2\r", "\r4\r", "2 \r6\r",
+ILLEGAL = ["2.3.4\r5\r", "2-\r7\r", "--2\r3\r", "+\r1\r", ".\r2\r", "- 4\r", "2\x07\r6\r",
            "A\r8\r", "1,5\r9\r", "99999\r1\r", "1+\r1\r", "256\r10\r", "-256\r-3\r"]
 
 
@@ -122,6 +127,22 @@ def test_inpt_illegal_types_slash_and_waits(tty, keys):
     assert r.signed_a == round_away(value * 128)
     assert r.printed == echo
     assert "/" in r.printed
+
+
+@pytest.mark.parametrize("keys, value, paper", [
+    ("\r  \r 4\r", 4, "\r\n  \r\n 4\r\n"),        # blanks and RETURNs before it: skipped
+    ("2.5 ", 2.5, "2.5 "),                               # a blank ends it, as the RETURN
+    ("  -7 X", -7, "  -7 "),                             # (X is left for the next read)
+])
+def test_inpt_skips_blanks_before_and_a_blank_ends_it(tty, keys, value, paper):
+    r = inpt(tty, keys)
+    assert r.signed_a == round_away(Fraction(value) * 128)
+    assert r.printed == paper
+
+
+def test_iang_a_blank_ends_the_angle(tty):
+    r = tty.call("IANG", keys=" 90 ", limit_s=60)
+    assert r.signed_a == 2048 and r.printed == " 90 "
 
 
 def test_inpt_rounds_to_nearest(tty):
@@ -247,7 +268,7 @@ def test_iang_random_degrees_vectorised(tty):
 
 def test_iang_illegal_character(tty):
     r = tty.call("IANG", keys="4S\r45\r", limit_s=60)
-    assert r.printed == "4S/\r\n/45\r\n"
+    assert r.printed == "4S/\r\n45\r\n"       # the RETURN after the slash is skipped
     assert r.signed_a == 1024
 
 

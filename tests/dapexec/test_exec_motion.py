@@ -162,6 +162,19 @@ def test_I_wrong_code_gets_a_slash(exe):
     assert "I 9/ X/ 0" in out
 
 
+def test_sense_switch_4_while_O_asks_for_a_word(exe):
+    """OCTOUT's INPO reads its keys through the Exec's ICHR (the library's INRD),
+    so sense switch 4 acts while it waits for a word, as in every Exec wait."""
+    exe.keys("O\r")
+    exe.run_for(1.5)
+    assert exe.printed.endswith("SP: ")
+    exe.m.cpu.set_sense(4, True)
+    exe.run_for(2.0)
+    exe.m.cpu.set_sense(4, False)
+    exe.run_for(0.5)
+    assert exe.printed.endswith("SP: \r\nINTERRUPTED\r\n> ")
+
+
 def test_O_octout_puts_the_words_in_the_buffers(exe):
     out = exe.script(["O", "1000", "1000", "1000", "404", "1100", "1000", "1000"])
     assert "SP: 1000" in out and " Z: 1000" in out
@@ -285,7 +298,7 @@ def test_interrupt_right_after_an_ota_breaks_no_rule(exe, where):
 
 def test_arrv_asks_for_assistance_when_the_arm_is_late(exe):
     """With X's rate typed ten times too high (C), TMAX is far too short: after
-    TMAX x 1.5 + 2 s ARRV types ASSIST once and goes on waiting for the arm."""
+    TMAX x 1.5 + 2 s ETST types ASSIST once and goes on waiting for the arm."""
     exe.script(["C 80 10 8 1.5 1.5 1.5 5"])
     out = exe.script(["M A X 20 T"])
     assert out == "M A X 20 T\nASSIST\n> "

@@ -131,11 +131,28 @@ def test_etst_requests_assistance_when_the_transit_time_is_exceeded():
     t0 = s.seconds
     r = s.call("ETST", limit_s=30)
     assert r.a == 1
-    assert r.printed == "\r\nASSIST"
+    assert r.printed == "ASSIST\r\n"         # called at the start of a line
     took = s.seconds - t0
     assert 6.0 < took < 7.5                  # typed after 2 s, went on waiting
     assert np.all(np.abs(np.array(s.plant.pot_counts()) - s.get("OBUF", 7)) < 0.6)
     assert s.gpi.reports == []
+
+
+def test_etst_gives_up_when_sense_switch_4_is_set():
+    """Sense switch 4 (the simulated interrupt) ends ETST's wait at once with
+    A = -1, the arm still moving, for the Exec to abandon the command."""
+    s = ArmSession()
+    s.call("IMVR")
+    s.put("FMV", fmv_words(POSE))           # X needs 6.25 s
+    s.call("SETMAX")
+    s.call("FBUF")
+    s.call("OMANIP", limit_s=1)
+    s.machine.cpu.set_sense(4, True)
+    t0 = s.seconds
+    r = s.call("ETST", limit_s=30)
+    assert r.signed_a == -1 and r.printed == ""
+    assert s.seconds - t0 < 0.01
+    s.machine.cpu.set_sense(4, False)
 
 
 def test_etst_returns_at_once_when_nothing_moves():
