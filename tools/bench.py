@@ -9,7 +9,8 @@
     a script of motion commands (ARM_SCRIPT: M, V, I, T; about two minutes of machine
     time) typed at its prompts.
 Rates are per second of this process's CPU time (time.process_time), not of the
-wall clock: on a shared machine that is the figure that does not depend on the load.
+wall clock, and the best of three runs: on a shared machine that is the figure that
+depends least on the load.
 """
 from __future__ import annotations
 
@@ -79,7 +80,8 @@ N    DEC   5536               60000 TURNS: IRS COUNTS 5536 UP TO 65536
 # (c) the arm-bound session: typed at the TTY Exec's prompts, one line each
 ARM_SCRIPT = ["T 5", "M A X 10.5 Y -3 T", "V 7.5", "T 6", "M I S 20 W -30 T", "I 1",
               "I T 3 0.5", "T 5", "M A X 0 Y 0 Z 0 S 0 W 0 T", "V 5", "T 6",
-              "M A Y 4 Z -4 T", "T 5", "M I X -2 Z 1.5 T", "V -3", "T 6"]
+              "M A Y 4 Z -4 T", "T 5", "M I X -2 Z 1.5 T", "V -3", "T 6", "I 2",
+              "M I E 15 R 40 T", "V 4", "T 5"]
 
 
 def _message():
@@ -126,7 +128,7 @@ def _setup(argv):
     return setup
 
 
-def run_boot_loop(seconds=30.0):
+def run_boot_loop(seconds=20.0):
     """The DAP-16 loop booted with ddp116 boot --speed max --time SECONDS."""
     with tempfile.TemporaryDirectory() as d:
         src = Path(d) / "loop.dap"
@@ -170,16 +172,23 @@ def run_tty(repeats=6, idle_skip=True):
     return m, dt
 
 
+def best(run, n=3):
+    """The run with the least CPU time of n: the others lost time to the machine's
+    other users (caches, hyperthreads), not to the emulator."""
+    runs = [run() for _ in range(n)]
+    return min(runs, key=lambda r: r[-1])
+
+
 def report(args=None):
-    m, dt = run_cpu_loop()
+    m, dt = best(run_cpu_loop)
     ips = m.cpu.instructions / dt
     print(f"(a) CPU-bound loop: {m.cpu.instructions:,} instructions in {dt:.2f} s CPU = "
           f"{ips / 1e6:.2f} M instructions/s; machine time {m.seconds:.3f} s, "
           f"{m.seconds / dt:.1f}x real time (a DDP-116 does about 0.29 M/s)")
-    mm, dtm = run_monitor_loop()
+    mm, dtm = best(run_monitor_loop)
     print(f"    through the monitor (H316, 32K): {mm.cpu.instructions / dtm / 1e6:.2f} M/s "
           f"({100 * mm.cpu.instructions / dtm / ips:.0f}% of the above)")
-    n, secs, dtb = run_boot_loop()
+    n, secs, dtb = best(run_boot_loop)
     print(f"    through ddp116 boot --speed max: {n / dtb / 1e6:.2f} M/s "
           f"({100 * n / dtb / ips:.0f}%), {secs / dtb:.1f}x real time")
     m1, dt1 = run_tty(idle_skip=True)
@@ -192,7 +201,7 @@ def report(args=None):
         same = "identical" if m2.cpu.cycles == m1.cpu.cycles else "DIFFERENT"
         print(f"    without idle skipping: CPU {dt2:.2f} s = {m2.seconds / dt2:.1f}x real "
               f"time, {m2.cpu.cycles} half-cycles ({same}), {m2.cpu.instructions:,} instructions")
-    reason, secs, half, dta = run_arm_session()
+    reason, secs, half, dta = best(run_arm_session)
     print(f"(c) arm-bound: {len(ARM_SCRIPT)} motion and type commands ({reason}), machine "
           f"time {secs:.1f} s in {dta:.2f} s CPU = {secs / dta:.0f}x real time, "
           f"{half} half-cycles")
