@@ -401,3 +401,50 @@ def test_two_runs_cannot_write_one_transcript(tmp_path):
         first.wait(60)
     assert tr.read_text().startswith("\nMANIPULATOR TTY EXEC\n")
     assert os.path.getsize(tr) > 0
+
+
+@pytest.mark.slow
+def test_a_breaker_trip_is_reported_by_boot(tmp_path, capsys, monkeypatch):
+    """A breaker that trips at any motion (its limit lowered): boot says so at the end."""
+    from manipulator_model import constants as C
+    monkeypatch.setattr(C, "BREAKER", C.BREAKER._replace(trip_amps=0.5))
+    status, err = run(capsys, "boot", "--speed", "max", "--keys", "M A X 2 T\nT 5")
+    assert status == 3              # the arm never arrives: ASSIST, and 'T 5' waits
+    assert "ddp116 boot: the arm's breaker tripped 1 time(s), first at " in one_line(err)
+    assert "(last printed: 'ASSIST')" in err
+
+
+def test_ctrl_c_on_the_terminal_ends_boot_cleanly(tmp_path):
+    """Typed on a real terminal (a pty): Ctrl-C ends the session, status 130, the
+    terminal settings restored, no traceback."""
+    import fcntl
+    import pty
+    import select
+    import termios
+    master, slave = pty.openpty()
+    before = termios.tcgetattr(slave)
+    p = subprocess.Popen([sys.executable, "-m", "tools.cli", "boot", str(DEMO), "--no-arm",
+                          "--speed", "max"], cwd=ROOT, stdin=slave, stdout=slave,
+                         stderr=slave, start_new_session=True,
+                         preexec_fn=lambda: fcntl.ioctl(0, termios.TIOCSCTTY, 0))
+    out = b""
+
+    def read(until, seconds=60):
+        nonlocal out
+        t0 = time.monotonic()
+        while until not in out and time.monotonic() - t0 < seconds:
+            if select.select([master], [], [], 0.2)[0]:
+                out += os.read(master, 4096)
+    try:
+        read(b"TYPE A LINE")
+        os.write(master, b"\x03")
+        assert p.wait(60) == 130
+        read(b"interrupted", 5)
+        after = termios.tcgetattr(slave)
+    finally:
+        p.kill()
+        os.close(master)
+        os.close(slave)
+    text = out.decode("ascii", "replace")
+    assert "Traceback" not in text and "ddp116 boot: interrupted" in text
+    assert after[3] == before[3]                            # cooked mode again
