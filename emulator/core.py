@@ -3463,6 +3463,67 @@ def build(cfg, M, bus, clock, devtab, ic):
         return h
 
     # ------------------------------------------------------------- shifts
+    def mk_plain_shift(name, n, cost):
+        """The common shifts in closed form (the general handler below shifts a
+        place at a time): C is the last bit shifted out (unchanged for n = 0), SC
+        ends holding B's low bits."""
+        if name == "LGL":
+            def h():
+                nonlocal A, C, SC
+                if n:
+                    C = (A >> (16 - n)) & 1 if n <= 16 else 0
+                    A = (A << n) & 0xFFFF
+                SC = B & 0o77
+                return cost
+        elif name == "LGR":
+            def h():
+                nonlocal A, C, SC
+                if n:
+                    C = (A >> (n - 1)) & 1
+                    A >>= n
+                SC = B & 0o77
+                return cost
+        elif name == "ARS":
+            def h():
+                nonlocal A, C, SC
+                if n:
+                    v = A - ((A & 0x8000) << 1)
+                    C = (v >> (n - 1)) & 1
+                    A = (v >> n) & 0xFFFF
+                SC = B & 0o77
+                return cost
+        elif name == "LLL":
+            def h():
+                nonlocal A, B, C, SC
+                if n:
+                    v = (A << 16) | B
+                    C = (v >> (32 - n)) & 1 if n <= 32 else 0
+                    v = (v << n) & 0xFFFFFFFF
+                    A = v >> 16; B = v & 0xFFFF
+                SC = B & 0o77
+                return cost
+        elif name == "LRL":
+            def h():
+                nonlocal A, B, C, SC
+                if n:
+                    v = (A << 16) | B
+                    C = (v >> (n - 1)) & 1
+                    v >>= n
+                    A = v >> 16; B = v & 0xFFFF
+                SC = B & 0o77
+                return cost
+        else:                   # LRS: A and B less B's bit 1, 31 bits, arithmetic
+            def h():
+                nonlocal A, B, C, SC
+                if n:
+                    v = ((A - ((A & 0x8000) << 1)) << 15) | (B & 0x7FFF)
+                    C = (v >> (n - 1)) & 1
+                    v >>= n
+                    A = (v >> 15) & 0xFFFF; B = (B & 0x8000) | (v & 0x7FFF)
+                SC = B & 0o77
+                return cost
+        return h
+
     def decode_shift(w):
         fn = (w >> 6) & 0o17
         name, long_, rot, arith, left = ISA.SHIFTS[fn]
@@ -3470,6 +3531,8 @@ def build(cfg, M, bus, clock, devtab, ic):
         cost = ISA.FETCH + ISA.SHIFT_EXTRA + n * ISA.SHIFT_PER_PLACE
         if not model.full_516 and "/" in name:
             return illegal(w)
+        if name in ("LGL", "LGR", "ARS", "LLL", "LRL", "LRS"):
+            return mk_plain_shift(name, n, cost)
         def h():
             nonlocal A, B, C, SC
             if long_:
@@ -3539,9 +3602,68 @@ def build(cfg, M, bus, clock, devtab, ic):
         return h
 
     # ------------------------------------------------------------- skips
+    # The skips that test one thing (nearly all of them), each inline: skip when the
+    # test fails, or (the reversed code, bit '1000) when it holds.
+    def s_plus():               # SPL: A plus
+        nonlocal P
+        if not A & 0x8000: P = (P + 1) & pmask
+        return SKIP_COST
+    def s_minus():              # SMI
+        nonlocal P
+        if A & 0x8000: P = (P + 1) & pmask
+        return SKIP_COST
+    def s_even():               # SLZ
+        nonlocal P
+        if not A & 1: P = (P + 1) & pmask
+        return SKIP_COST
+    def s_odd():                # SLN
+        nonlocal P
+        if A & 1: P = (P + 1) & pmask
+        return SKIP_COST
+    def s_zero():               # SZE
+        nonlocal P
+        if not A: P = (P + 1) & pmask
+        return SKIP_COST
+    def s_nonzero():            # SNZ
+        nonlocal P
+        if A: P = (P + 1) & pmask
+        return SKIP_COST
+    def s_c_reset():            # SRC
+        nonlocal P
+        if not C: P = (P + 1) & pmask
+        return SKIP_COST
+    def s_c_set():              # SSC
+        nonlocal P
+        if C: P = (P + 1) & pmask
+        return SKIP_COST
+    def s_always():             # SKP (and a parity test: no parity errors)
+        nonlocal P
+        P = (P + 1) & pmask
+        return SKIP_COST
+    def s_never():
+        return SKIP_COST
+    def mk_switch_skips(bit):   # SR1-SR4 / SS1-SS4
+        def reset():
+            nonlocal P
+            if not SS & bit: P = (P + 1) & pmask
+            return SKIP_COST
+        def set_():
+            nonlocal P
+            if SS & bit: P = (P + 1) & pmask
+            return SKIP_COST
+        return reset, set_
+    ONE_TEST_SKIPS = {0o400: (s_plus, s_minus), 0o100: (s_even, s_odd),
+                      0o040: (s_zero, s_nonzero), 0o001: (s_c_reset, s_c_set),
+                      0o200: (s_always, s_never), 0: (s_always, s_never)}
+    for bit in ISA.SENSE_SWITCH_BITS.values():
+        ONE_TEST_SKIPS[bit] = mk_switch_skips(bit)
+
     def decode_skip(w):
         rev = w & 0o1000
         bits = w & 0o777
+        one = ONE_TEST_SKIPS.get(bits)
+        if one is not None:
+            return one[1 if rev else 0]
         def cond():
             return ((bits & 0o400 and A & 0x8000) or (bits & 0o100 and A & 1) or
                     (bits & 0o040 and A) or (bits & SS) or (bits & 0o001 and C) or
