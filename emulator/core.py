@@ -235,89 +235,6 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 2 + n
         return h
 
-    def mk_JMP_bz(w, addr):
-        def h():
-            nonlocal P
-            P_at = P - 1
-            ea = ((P - 1) & 0o40000) | addr
-            P = ea
-            if ea == P_at and skip_ok:
-                span = stop - cyc
-                if span > 2:
-                    ic[0] += span // 2
-                    return -(-span // 2) * 2
-            return 2
-        return h
-
-    def mk_JMP_bxz(w, addr):
-        def h():
-            nonlocal P
-            P_at = P - 1
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            P = ea
-            if ea == P_at and skip_ok:
-                span = stop - cyc
-                if span > 2:
-                    ic[0] += span // 2
-                    return -(-span // 2) * 2
-            return 2
-        return h
-
-    def mk_JMP_bxc(w, addr):
-        def h():
-            nonlocal P
-            P_at = P - 1
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            P = ea
-            if ea == P_at and skip_ok:
-                span = stop - cyc
-                if span > 2:
-                    ic[0] += span // 2
-                    return -(-span // 2) * 2
-            return 2
-        return h
-
-    def mk_JMP_biz(w, addr):
-        def h():
-            nonlocal P
-            P_at = P - 1
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            P = ea
-            if ea == P_at and skip_ok:
-                span = stop - cyc
-                if span > 2:
-                    ic[0] += span // 2
-                    return -(-span // 2) * 2
-            return 2 + n
-        return h
-
-    def mk_JMP_bic(w, addr):
-        def h():
-            nonlocal P
-            P_at = P - 1
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            P = ea
-            if ea == P_at and skip_ok:
-                span = stop - cyc
-                if span > 2:
-                    ic[0] += span // 2
-                    return -(-span // 2) * 2
-            return 2 + n
-        return h
-
     def mk_LDA_z(w, addr):
         def h():
             nonlocal A
@@ -380,59 +297,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A
             ea, n = EA(w)
-            A = M[ea]
-            return 4 + n
-        return h
-
-    def mk_LDA_bz(w, addr):
-        def h():
-            nonlocal A
-            ea = ((P - 1) & 0o40000) | addr
-            A = M[ea]
-            return 4
-        return h
-
-    def mk_LDA_bxz(w, addr):
-        def h():
-            nonlocal A
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            A = M[ea]
-            return 4
-        return h
-
-    def mk_LDA_bxc(w, addr):
-        def h():
-            nonlocal A
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            A = M[ea]
-            return 4
-        return h
-
-    def mk_LDA_biz(w, addr):
-        def h():
-            nonlocal A
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            A = M[ea]
-            return 4 + n
-        return h
-
-    def mk_LDA_bic(w, addr):
-        def h():
-            nonlocal A
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
             A = M[ea]
             return 4 + n
         return h
@@ -517,69 +381,6 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 6 + n
         return h
 
-    def mk_DLD_bz(w, addr):
-        def h():
-            nonlocal A, B, SC
-            ea = ((P - 1) & 0o40000) | addr
-            SC = A & 0o77
-            A = M[ea & ~1]
-            B = M[ea | 1]
-            return 6
-        return h
-
-    def mk_DLD_bxz(w, addr):
-        def h():
-            nonlocal A, B, SC
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            SC = A & 0o77
-            A = M[ea & ~1]
-            B = M[ea | 1]
-            return 6
-        return h
-
-    def mk_DLD_bxc(w, addr):
-        def h():
-            nonlocal A, B, SC
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            SC = A & 0o77
-            A = M[ea & ~1]
-            B = M[ea | 1]
-            return 6
-        return h
-
-    def mk_DLD_biz(w, addr):
-        def h():
-            nonlocal A, B, SC
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            SC = A & 0o77
-            A = M[ea & ~1]
-            B = M[ea | 1]
-            return 6 + n
-        return h
-
-    def mk_DLD_bic(w, addr):
-        def h():
-            nonlocal A, B, SC
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            SC = A & 0o77
-            A = M[ea & ~1]
-            B = M[ea | 1]
-            return 6 + n
-        return h
-
     def mk_ANA_z(w, addr):
         def h():
             nonlocal A
@@ -642,59 +443,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A
             ea, n = EA(w)
-            A &= M[ea]
-            return 4 + n
-        return h
-
-    def mk_ANA_bz(w, addr):
-        def h():
-            nonlocal A
-            ea = ((P - 1) & 0o40000) | addr
-            A &= M[ea]
-            return 4
-        return h
-
-    def mk_ANA_bxz(w, addr):
-        def h():
-            nonlocal A
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            A &= M[ea]
-            return 4
-        return h
-
-    def mk_ANA_bxc(w, addr):
-        def h():
-            nonlocal A
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            A &= M[ea]
-            return 4
-        return h
-
-    def mk_ANA_biz(w, addr):
-        def h():
-            nonlocal A
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            A &= M[ea]
-            return 4 + n
-        return h
-
-    def mk_ANA_bic(w, addr):
-        def h():
-            nonlocal A
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
             A &= M[ea]
             return 4 + n
         return h
@@ -772,69 +520,6 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_STA_g(w, addr):
         def h():
             ea, n = EA(w)
-            if ea & 0o37760:
-                M[ea] = A
-            else:
-                write_low(ea, A)
-            return 4 + n
-        return h
-
-    def mk_STA_bz(w, addr):
-        def h():
-            ea = ((P - 1) & 0o40000) | addr
-            if ea & 0o37760:
-                M[ea] = A
-            else:
-                write_low(ea, A)
-            return 4
-        return h
-
-    def mk_STA_bxz(w, addr):
-        def h():
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            if ea & 0o37760:
-                M[ea] = A
-            else:
-                write_low(ea, A)
-            return 4
-        return h
-
-    def mk_STA_bxc(w, addr):
-        def h():
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            if ea & 0o37760:
-                M[ea] = A
-            else:
-                write_low(ea, A)
-            return 4
-        return h
-
-    def mk_STA_biz(w, addr):
-        def h():
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            if ea & 0o37760:
-                M[ea] = A
-            else:
-                write_low(ea, A)
-            return 4 + n
-        return h
-
-    def mk_STA_bic(w, addr):
-        def h():
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
             if ea & 0o37760:
                 M[ea] = A
             else:
@@ -971,104 +656,6 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 6 + n
         return h
 
-    def mk_DST_bz(w, addr):
-        def h():
-            nonlocal SC
-            ea = ((P - 1) & 0o40000) | addr
-            SC = A & 0o77
-            if ea & 0o37760:
-                M[ea] = A
-            else:
-                write_low(ea, A)
-            ea |= 1
-            if ea & 0o37760:
-                M[ea] = B
-            else:
-                write_low(ea, B)
-            return 6
-        return h
-
-    def mk_DST_bxz(w, addr):
-        def h():
-            nonlocal SC
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            SC = A & 0o77
-            if ea & 0o37760:
-                M[ea] = A
-            else:
-                write_low(ea, A)
-            ea |= 1
-            if ea & 0o37760:
-                M[ea] = B
-            else:
-                write_low(ea, B)
-            return 6
-        return h
-
-    def mk_DST_bxc(w, addr):
-        def h():
-            nonlocal SC
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            SC = A & 0o77
-            if ea & 0o37760:
-                M[ea] = A
-            else:
-                write_low(ea, A)
-            ea |= 1
-            if ea & 0o37760:
-                M[ea] = B
-            else:
-                write_low(ea, B)
-            return 6
-        return h
-
-    def mk_DST_biz(w, addr):
-        def h():
-            nonlocal SC
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            SC = A & 0o77
-            if ea & 0o37760:
-                M[ea] = A
-            else:
-                write_low(ea, A)
-            ea |= 1
-            if ea & 0o37760:
-                M[ea] = B
-            else:
-                write_low(ea, B)
-            return 6 + n
-        return h
-
-    def mk_DST_bic(w, addr):
-        def h():
-            nonlocal SC
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            SC = A & 0o77
-            if ea & 0o37760:
-                M[ea] = A
-            else:
-                write_low(ea, A)
-            ea |= 1
-            if ea & 0o37760:
-                M[ea] = B
-            else:
-                write_low(ea, B)
-            return 6 + n
-        return h
-
     def mk_ERA_z(w, addr):
         def h():
             nonlocal A
@@ -1131,59 +718,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A
             ea, n = EA(w)
-            A ^= M[ea]
-            return 4 + n
-        return h
-
-    def mk_ERA_bz(w, addr):
-        def h():
-            nonlocal A
-            ea = ((P - 1) & 0o40000) | addr
-            A ^= M[ea]
-            return 4
-        return h
-
-    def mk_ERA_bxz(w, addr):
-        def h():
-            nonlocal A
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            A ^= M[ea]
-            return 4
-        return h
-
-    def mk_ERA_bxc(w, addr):
-        def h():
-            nonlocal A
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            A ^= M[ea]
-            return 4
-        return h
-
-    def mk_ERA_biz(w, addr):
-        def h():
-            nonlocal A
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            A ^= M[ea]
-            return 4 + n
-        return h
-
-    def mk_ERA_bic(w, addr):
-        def h():
-            nonlocal A
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
             A ^= M[ea]
             return 4 + n
         return h
@@ -1275,74 +809,6 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 4 + n
         return h
 
-    def mk_ADD_bz(w, addr):
-        def h():
-            nonlocal A, C
-            ea = ((P - 1) & 0o40000) | addr
-            m = M[ea]
-            r = A + m
-            C = (((A ^ r) & (m ^ r)) >> 15) & 1
-            A = r & 0xFFFF
-            return 4
-        return h
-
-    def mk_ADD_bxz(w, addr):
-        def h():
-            nonlocal A, C
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            m = M[ea]
-            r = A + m
-            C = (((A ^ r) & (m ^ r)) >> 15) & 1
-            A = r & 0xFFFF
-            return 4
-        return h
-
-    def mk_ADD_bxc(w, addr):
-        def h():
-            nonlocal A, C
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            m = M[ea]
-            r = A + m
-            C = (((A ^ r) & (m ^ r)) >> 15) & 1
-            A = r & 0xFFFF
-            return 4
-        return h
-
-    def mk_ADD_biz(w, addr):
-        def h():
-            nonlocal A, C
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            m = M[ea]
-            r = A + m
-            C = (((A ^ r) & (m ^ r)) >> 15) & 1
-            A = r & 0xFFFF
-            return 4 + n
-        return h
-
-    def mk_ADD_bic(w, addr):
-        def h():
-            nonlocal A, C
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            m = M[ea]
-            r = A + m
-            C = (((A ^ r) & (m ^ r)) >> 15) & 1
-            A = r & 0xFFFF
-            return 4 + n
-        return h
-
     def mk_DAD_z(w, addr):
         def h():
             ea = addr
@@ -1398,54 +864,6 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_DAD_g(w, addr):
         def h():
             ea, n = EA(w)
-            dpadd(ea, 1)
-            return 6 + n
-        return h
-
-    def mk_DAD_bz(w, addr):
-        def h():
-            ea = ((P - 1) & 0o40000) | addr
-            dpadd(ea, 1)
-            return 6
-        return h
-
-    def mk_DAD_bxz(w, addr):
-        def h():
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            dpadd(ea, 1)
-            return 6
-        return h
-
-    def mk_DAD_bxc(w, addr):
-        def h():
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            dpadd(ea, 1)
-            return 6
-        return h
-
-    def mk_DAD_biz(w, addr):
-        def h():
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            dpadd(ea, 1)
-            return 6 + n
-        return h
-
-    def mk_DAD_bic(w, addr):
-        def h():
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
             dpadd(ea, 1)
             return 6 + n
         return h
@@ -1537,74 +955,6 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 4 + n
         return h
 
-    def mk_SUB_bz(w, addr):
-        def h():
-            nonlocal A, C
-            ea = ((P - 1) & 0o40000) | addr
-            m = M[ea]
-            r = A - m
-            C = (((A ^ m) & (A ^ r)) >> 15) & 1
-            A = r & 0xFFFF
-            return 4
-        return h
-
-    def mk_SUB_bxz(w, addr):
-        def h():
-            nonlocal A, C
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            m = M[ea]
-            r = A - m
-            C = (((A ^ m) & (A ^ r)) >> 15) & 1
-            A = r & 0xFFFF
-            return 4
-        return h
-
-    def mk_SUB_bxc(w, addr):
-        def h():
-            nonlocal A, C
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            m = M[ea]
-            r = A - m
-            C = (((A ^ m) & (A ^ r)) >> 15) & 1
-            A = r & 0xFFFF
-            return 4
-        return h
-
-    def mk_SUB_biz(w, addr):
-        def h():
-            nonlocal A, C
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            m = M[ea]
-            r = A - m
-            C = (((A ^ m) & (A ^ r)) >> 15) & 1
-            A = r & 0xFFFF
-            return 4 + n
-        return h
-
-    def mk_SUB_bic(w, addr):
-        def h():
-            nonlocal A, C
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            m = M[ea]
-            r = A - m
-            C = (((A ^ m) & (A ^ r)) >> 15) & 1
-            A = r & 0xFFFF
-            return 4 + n
-        return h
-
     def mk_DSB_z(w, addr):
         def h():
             ea = addr
@@ -1660,54 +1010,6 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_DSB_g(w, addr):
         def h():
             ea, n = EA(w)
-            dpadd(ea, -1)
-            return 6 + n
-        return h
-
-    def mk_DSB_bz(w, addr):
-        def h():
-            ea = ((P - 1) & 0o40000) | addr
-            dpadd(ea, -1)
-            return 6
-        return h
-
-    def mk_DSB_bxz(w, addr):
-        def h():
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            dpadd(ea, -1)
-            return 6
-        return h
-
-    def mk_DSB_bxc(w, addr):
-        def h():
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            dpadd(ea, -1)
-            return 6
-        return h
-
-    def mk_DSB_biz(w, addr):
-        def h():
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            dpadd(ea, -1)
-            return 6 + n
-        return h
-
-    def mk_DSB_bic(w, addr):
-        def h():
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
             dpadd(ea, -1)
             return 6 + n
         return h
@@ -1798,79 +1100,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal P
             ea, n = EA(w)
-            if ea & 0o37760:
-                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
-            else:
-                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
-            P = (ea + 1) & pmask
-            return 6 + n
-        return h
-
-    def mk_JST_bz(w, addr):
-        def h():
-            nonlocal P
-            ea = ((P - 1) & 0o40000) | addr
-            if ea & 0o37760:
-                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
-            else:
-                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
-            P = (ea + 1) & pmask
-            return 6
-        return h
-
-    def mk_JST_bxz(w, addr):
-        def h():
-            nonlocal P
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            if ea & 0o37760:
-                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
-            else:
-                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
-            P = (ea + 1) & pmask
-            return 6
-        return h
-
-    def mk_JST_bxc(w, addr):
-        def h():
-            nonlocal P
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            if ea & 0o37760:
-                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
-            else:
-                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
-            P = (ea + 1) & pmask
-            return 6
-        return h
-
-    def mk_JST_biz(w, addr):
-        def h():
-            nonlocal P
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            if ea & 0o37760:
-                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
-            else:
-                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
-            P = (ea + 1) & pmask
-            return 6 + n
-        return h
-
-    def mk_JST_bic(w, addr):
-        def h():
-            nonlocal P
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
             if ea & 0o37760:
                 M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
             else:
@@ -1971,84 +1200,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal P
             ea, n = EA(w)
-            a = A ^ 0x8000
-            m = M[ea] ^ 0x8000
-            if a == m:
-                P = (P + 1) & pmask
-            elif a < m:
-                P = (P + 2) & pmask
-            return 6 + n
-        return h
-
-    def mk_CAS_bz(w, addr):
-        def h():
-            nonlocal P
-            ea = ((P - 1) & 0o40000) | addr
-            a = A ^ 0x8000
-            m = M[ea] ^ 0x8000
-            if a == m:
-                P = (P + 1) & pmask
-            elif a < m:
-                P = (P + 2) & pmask
-            return 6
-        return h
-
-    def mk_CAS_bxz(w, addr):
-        def h():
-            nonlocal P
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            a = A ^ 0x8000
-            m = M[ea] ^ 0x8000
-            if a == m:
-                P = (P + 1) & pmask
-            elif a < m:
-                P = (P + 2) & pmask
-            return 6
-        return h
-
-    def mk_CAS_bxc(w, addr):
-        def h():
-            nonlocal P
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            a = A ^ 0x8000
-            m = M[ea] ^ 0x8000
-            if a == m:
-                P = (P + 1) & pmask
-            elif a < m:
-                P = (P + 2) & pmask
-            return 6
-        return h
-
-    def mk_CAS_biz(w, addr):
-        def h():
-            nonlocal P
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            a = A ^ 0x8000
-            m = M[ea] ^ 0x8000
-            if a == m:
-                P = (P + 1) & pmask
-            elif a < m:
-                P = (P + 2) & pmask
-            return 6 + n
-        return h
-
-    def mk_CAS_bic(w, addr):
-        def h():
-            nonlocal P
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
             a = A ^ 0x8000
             m = M[ea] ^ 0x8000
             if a == m:
@@ -2170,91 +1321,6 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 6 + n
         return h
 
-    def mk_IRS_bz(w, addr):
-        def h():
-            nonlocal P
-            ea = ((P - 1) & 0o40000) | addr
-            v = (M[ea] + 1) & 0xFFFF
-            if ea & 0o37760:
-                M[ea] = v
-            else:
-                write_low(ea, v)
-            if not v:
-                P = (P + 1) & pmask
-            elif not (M[P] - P + 1) & 0o777:
-                return count_loop(ea, v, 6)
-            return 6
-        return h
-
-    def mk_IRS_bxz(w, addr):
-        def h():
-            nonlocal P
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            v = (M[ea] + 1) & 0xFFFF
-            if ea & 0o37760:
-                M[ea] = v
-            else:
-                write_low(ea, v)
-            if not v:
-                P = (P + 1) & pmask
-            return 6
-        return h
-
-    def mk_IRS_bxc(w, addr):
-        def h():
-            nonlocal P
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            v = (M[ea] + 1) & 0xFFFF
-            if ea & 0o37760:
-                M[ea] = v
-            else:
-                write_low(ea, v)
-            if not v:
-                P = (P + 1) & pmask
-            return 6
-        return h
-
-    def mk_IRS_biz(w, addr):
-        def h():
-            nonlocal P
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            v = (M[ea] + 1) & 0xFFFF
-            if ea & 0o37760:
-                M[ea] = v
-            else:
-                write_low(ea, v)
-            if not v:
-                P = (P + 1) & pmask
-            return 6 + n
-        return h
-
-    def mk_IRS_bic(w, addr):
-        def h():
-            nonlocal P
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            v = (M[ea] + 1) & 0xFFFF
-            if ea & 0o37760:
-                M[ea] = v
-            else:
-                write_low(ea, v)
-            if not v:
-                P = (P + 1) & pmask
-            return 6 + n
-        return h
-
     def mk_IMA_z(w, addr):
         def h():
             nonlocal A
@@ -2356,84 +1422,6 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 6 + n
         return h
 
-    def mk_IMA_bz(w, addr):
-        def h():
-            nonlocal A
-            ea = ((P - 1) & 0o40000) | addr
-            v = M[ea]
-            if ea & 0o37760:
-                M[ea] = A
-            else:
-                write_low(ea, A)
-            A = v
-            return 6
-        return h
-
-    def mk_IMA_bxz(w, addr):
-        def h():
-            nonlocal A
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            v = M[ea]
-            if ea & 0o37760:
-                M[ea] = A
-            else:
-                write_low(ea, A)
-            A = v
-            return 6
-        return h
-
-    def mk_IMA_bxc(w, addr):
-        def h():
-            nonlocal A
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            v = M[ea]
-            if ea & 0o37760:
-                M[ea] = A
-            else:
-                write_low(ea, A)
-            A = v
-            return 6
-        return h
-
-    def mk_IMA_biz(w, addr):
-        def h():
-            nonlocal A
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            v = M[ea]
-            if ea & 0o37760:
-                M[ea] = A
-            else:
-                write_low(ea, A)
-            A = v
-            return 6 + n
-        return h
-
-    def mk_IMA_bic(w, addr):
-        def h():
-            nonlocal A
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            v = M[ea]
-            if ea & 0o37760:
-                M[ea] = A
-            else:
-                write_low(ea, A)
-            A = v
-            return 6 + n
-        return h
-
     def mk_STX_z(w, addr):
         def h():
             ea = addr
@@ -2507,69 +1495,6 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_STX_g(w, addr):
         def h():
             ea, n = EA(w)
-            if ea & 0o37760:
-                M[ea] = M[0]
-            else:
-                write_low(ea, M[0])
-            return 4 + n
-        return h
-
-    def mk_STX_bz(w, addr):
-        def h():
-            ea = ((P - 1) & 0o40000) | addr
-            if ea & 0o37760:
-                M[ea] = M[0]
-            else:
-                write_low(ea, M[0])
-            return 4
-        return h
-
-    def mk_STX_bxz(w, addr):
-        def h():
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            if ea & 0o37760:
-                M[ea] = M[0]
-            else:
-                write_low(ea, M[0])
-            return 4
-        return h
-
-    def mk_STX_bxc(w, addr):
-        def h():
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            if ea & 0o37760:
-                M[ea] = M[0]
-            else:
-                write_low(ea, M[0])
-            return 4
-        return h
-
-    def mk_STX_biz(w, addr):
-        def h():
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            if ea & 0o37760:
-                M[ea] = M[0]
-            else:
-                write_low(ea, M[0])
-            return 4 + n
-        return h
-
-    def mk_STX_bic(w, addr):
-        def h():
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
             if ea & 0o37760:
                 M[ea] = M[0]
             else:
@@ -2685,89 +1610,6 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 11 + n
         return h
 
-    def mk_MPY_bz(w, addr):
-        def h():
-            nonlocal A, B, SC
-            ea = ((P - 1) & 0o40000) | addr
-            a = A - ((A & 0x8000) << 1)
-            m = M[ea]
-            m -= (m & 0x8000) << 1
-            p = a * m
-            A = (p >> 15) & 0xFFFF
-            B = p & 0x7FFF
-            SC = (B << 2) & 0o74
-            return 11
-        return h
-
-    def mk_MPY_bxz(w, addr):
-        def h():
-            nonlocal A, B, SC
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            a = A - ((A & 0x8000) << 1)
-            m = M[ea]
-            m -= (m & 0x8000) << 1
-            p = a * m
-            A = (p >> 15) & 0xFFFF
-            B = p & 0x7FFF
-            SC = (B << 2) & 0o74
-            return 11
-        return h
-
-    def mk_MPY_bxc(w, addr):
-        def h():
-            nonlocal A, B, SC
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            a = A - ((A & 0x8000) << 1)
-            m = M[ea]
-            m -= (m & 0x8000) << 1
-            p = a * m
-            A = (p >> 15) & 0xFFFF
-            B = p & 0x7FFF
-            SC = (B << 2) & 0o74
-            return 11
-        return h
-
-    def mk_MPY_biz(w, addr):
-        def h():
-            nonlocal A, B, SC
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            a = A - ((A & 0x8000) << 1)
-            m = M[ea]
-            m -= (m & 0x8000) << 1
-            p = a * m
-            A = (p >> 15) & 0xFFFF
-            B = p & 0x7FFF
-            SC = (B << 2) & 0o74
-            return 11 + n
-        return h
-
-    def mk_MPY_bic(w, addr):
-        def h():
-            nonlocal A, B, SC
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            a = A - ((A & 0x8000) << 1)
-            m = M[ea]
-            m -= (m & 0x8000) << 1
-            p = a * m
-            A = (p >> 15) & 0xFFFF
-            B = p & 0x7FFF
-            SC = (B << 2) & 0o74
-            return 11 + n
-        return h
-
     def mk_DIV_z(w, addr):
         def h():
             ea = addr
@@ -2823,54 +1665,6 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_DIV_g(w, addr):
         def h():
             ea, n = EA(w)
-            extra = divide(M[ea])
-            return 2 + n + extra
-        return h
-
-    def mk_DIV_bz(w, addr):
-        def h():
-            ea = ((P - 1) & 0o40000) | addr
-            extra = divide(M[ea])
-            return 2 + extra
-        return h
-
-    def mk_DIV_bxz(w, addr):
-        def h():
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            extra = divide(M[ea])
-            return 2 + extra
-        return h
-
-    def mk_DIV_bxc(w, addr):
-        def h():
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            extra = divide(M[ea])
-            return 2 + extra
-        return h
-
-    def mk_DIV_biz(w, addr):
-        def h():
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            extra = divide(M[ea])
-            return 2 + n + extra
-        return h
-
-    def mk_DIV_bic(w, addr):
-        def h():
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
             extra = divide(M[ea])
             return 2 + n + extra
         return h
@@ -2955,69 +1749,6 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 6 + n
         return h
 
-    def mk_LDX_bz(w, addr):
-        def h():
-            ea = ((P - 1) & 0o40000) | addr
-            v = M[ea]
-            M[0] = v
-            if big and not EXT:
-                M[(P - 1) & 0o40000] = v
-            return 6
-        return h
-
-    def mk_LDX_bxz(w, addr):
-        def h():
-            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
-            v = M[ea]
-            M[0] = v
-            if big and not EXT:
-                M[(P - 1) & 0o40000] = v
-            return 6
-        return h
-
-    def mk_LDX_bxc(w, addr):
-        def h():
-            y = ((P - 1) & 0o77000) | addr
-            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
-            v = M[ea]
-            M[0] = v
-            if big and not EXT:
-                M[(P - 1) & 0o40000] = v
-            return 6
-        return h
-
-    def mk_LDX_biz(w, addr):
-        def h():
-            y = ((P - 1) & 0o40000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            v = M[ea]
-            M[0] = v
-            if big and not EXT:
-                M[(P - 1) & 0o40000] = v
-            return 6 + n
-        return h
-
-    def mk_LDX_bic(w, addr):
-        def h():
-            y = ((P - 1) & 0o77000) | addr
-            ea = M[y]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea |= y & 0o40000
-                n = INDIRECT
-            v = M[ea]
-            M[0] = v
-            if big and not EXT:
-                M[(P - 1) & 0o40000] = v
-            return 6 + n
-        return h
-
     FACT = {
         ("JMP", "z"): mk_JMP_z,
         ("JMP", "c"): mk_JMP_c,
@@ -3026,11 +1757,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("JMP", "iz"): mk_JMP_iz,
         ("JMP", "ic"): mk_JMP_ic,
         ("JMP", "g"): mk_JMP_g,
-        ("JMP", "bz"): mk_JMP_bz,
-        ("JMP", "bxz"): mk_JMP_bxz,
-        ("JMP", "bxc"): mk_JMP_bxc,
-        ("JMP", "biz"): mk_JMP_biz,
-        ("JMP", "bic"): mk_JMP_bic,
         ("LDA", "z"): mk_LDA_z,
         ("LDA", "c"): mk_LDA_c,
         ("LDA", "xz"): mk_LDA_xz,
@@ -3038,11 +1764,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("LDA", "iz"): mk_LDA_iz,
         ("LDA", "ic"): mk_LDA_ic,
         ("LDA", "g"): mk_LDA_g,
-        ("LDA", "bz"): mk_LDA_bz,
-        ("LDA", "bxz"): mk_LDA_bxz,
-        ("LDA", "bxc"): mk_LDA_bxc,
-        ("LDA", "biz"): mk_LDA_biz,
-        ("LDA", "bic"): mk_LDA_bic,
         ("DLD", "z"): mk_DLD_z,
         ("DLD", "c"): mk_DLD_c,
         ("DLD", "xz"): mk_DLD_xz,
@@ -3050,11 +1771,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("DLD", "iz"): mk_DLD_iz,
         ("DLD", "ic"): mk_DLD_ic,
         ("DLD", "g"): mk_DLD_g,
-        ("DLD", "bz"): mk_DLD_bz,
-        ("DLD", "bxz"): mk_DLD_bxz,
-        ("DLD", "bxc"): mk_DLD_bxc,
-        ("DLD", "biz"): mk_DLD_biz,
-        ("DLD", "bic"): mk_DLD_bic,
         ("ANA", "z"): mk_ANA_z,
         ("ANA", "c"): mk_ANA_c,
         ("ANA", "xz"): mk_ANA_xz,
@@ -3062,11 +1778,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("ANA", "iz"): mk_ANA_iz,
         ("ANA", "ic"): mk_ANA_ic,
         ("ANA", "g"): mk_ANA_g,
-        ("ANA", "bz"): mk_ANA_bz,
-        ("ANA", "bxz"): mk_ANA_bxz,
-        ("ANA", "bxc"): mk_ANA_bxc,
-        ("ANA", "biz"): mk_ANA_biz,
-        ("ANA", "bic"): mk_ANA_bic,
         ("STA", "z"): mk_STA_z,
         ("STA", "c"): mk_STA_c,
         ("STA", "xz"): mk_STA_xz,
@@ -3074,11 +1785,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("STA", "iz"): mk_STA_iz,
         ("STA", "ic"): mk_STA_ic,
         ("STA", "g"): mk_STA_g,
-        ("STA", "bz"): mk_STA_bz,
-        ("STA", "bxz"): mk_STA_bxz,
-        ("STA", "bxc"): mk_STA_bxc,
-        ("STA", "biz"): mk_STA_biz,
-        ("STA", "bic"): mk_STA_bic,
         ("DST", "z"): mk_DST_z,
         ("DST", "c"): mk_DST_c,
         ("DST", "xz"): mk_DST_xz,
@@ -3086,11 +1792,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("DST", "iz"): mk_DST_iz,
         ("DST", "ic"): mk_DST_ic,
         ("DST", "g"): mk_DST_g,
-        ("DST", "bz"): mk_DST_bz,
-        ("DST", "bxz"): mk_DST_bxz,
-        ("DST", "bxc"): mk_DST_bxc,
-        ("DST", "biz"): mk_DST_biz,
-        ("DST", "bic"): mk_DST_bic,
         ("ERA", "z"): mk_ERA_z,
         ("ERA", "c"): mk_ERA_c,
         ("ERA", "xz"): mk_ERA_xz,
@@ -3098,11 +1799,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("ERA", "iz"): mk_ERA_iz,
         ("ERA", "ic"): mk_ERA_ic,
         ("ERA", "g"): mk_ERA_g,
-        ("ERA", "bz"): mk_ERA_bz,
-        ("ERA", "bxz"): mk_ERA_bxz,
-        ("ERA", "bxc"): mk_ERA_bxc,
-        ("ERA", "biz"): mk_ERA_biz,
-        ("ERA", "bic"): mk_ERA_bic,
         ("ADD", "z"): mk_ADD_z,
         ("ADD", "c"): mk_ADD_c,
         ("ADD", "xz"): mk_ADD_xz,
@@ -3110,11 +1806,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("ADD", "iz"): mk_ADD_iz,
         ("ADD", "ic"): mk_ADD_ic,
         ("ADD", "g"): mk_ADD_g,
-        ("ADD", "bz"): mk_ADD_bz,
-        ("ADD", "bxz"): mk_ADD_bxz,
-        ("ADD", "bxc"): mk_ADD_bxc,
-        ("ADD", "biz"): mk_ADD_biz,
-        ("ADD", "bic"): mk_ADD_bic,
         ("DAD", "z"): mk_DAD_z,
         ("DAD", "c"): mk_DAD_c,
         ("DAD", "xz"): mk_DAD_xz,
@@ -3122,11 +1813,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("DAD", "iz"): mk_DAD_iz,
         ("DAD", "ic"): mk_DAD_ic,
         ("DAD", "g"): mk_DAD_g,
-        ("DAD", "bz"): mk_DAD_bz,
-        ("DAD", "bxz"): mk_DAD_bxz,
-        ("DAD", "bxc"): mk_DAD_bxc,
-        ("DAD", "biz"): mk_DAD_biz,
-        ("DAD", "bic"): mk_DAD_bic,
         ("SUB", "z"): mk_SUB_z,
         ("SUB", "c"): mk_SUB_c,
         ("SUB", "xz"): mk_SUB_xz,
@@ -3134,11 +1820,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("SUB", "iz"): mk_SUB_iz,
         ("SUB", "ic"): mk_SUB_ic,
         ("SUB", "g"): mk_SUB_g,
-        ("SUB", "bz"): mk_SUB_bz,
-        ("SUB", "bxz"): mk_SUB_bxz,
-        ("SUB", "bxc"): mk_SUB_bxc,
-        ("SUB", "biz"): mk_SUB_biz,
-        ("SUB", "bic"): mk_SUB_bic,
         ("DSB", "z"): mk_DSB_z,
         ("DSB", "c"): mk_DSB_c,
         ("DSB", "xz"): mk_DSB_xz,
@@ -3146,11 +1827,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("DSB", "iz"): mk_DSB_iz,
         ("DSB", "ic"): mk_DSB_ic,
         ("DSB", "g"): mk_DSB_g,
-        ("DSB", "bz"): mk_DSB_bz,
-        ("DSB", "bxz"): mk_DSB_bxz,
-        ("DSB", "bxc"): mk_DSB_bxc,
-        ("DSB", "biz"): mk_DSB_biz,
-        ("DSB", "bic"): mk_DSB_bic,
         ("JST", "z"): mk_JST_z,
         ("JST", "c"): mk_JST_c,
         ("JST", "xz"): mk_JST_xz,
@@ -3158,11 +1834,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("JST", "iz"): mk_JST_iz,
         ("JST", "ic"): mk_JST_ic,
         ("JST", "g"): mk_JST_g,
-        ("JST", "bz"): mk_JST_bz,
-        ("JST", "bxz"): mk_JST_bxz,
-        ("JST", "bxc"): mk_JST_bxc,
-        ("JST", "biz"): mk_JST_biz,
-        ("JST", "bic"): mk_JST_bic,
         ("CAS", "z"): mk_CAS_z,
         ("CAS", "c"): mk_CAS_c,
         ("CAS", "xz"): mk_CAS_xz,
@@ -3170,11 +1841,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("CAS", "iz"): mk_CAS_iz,
         ("CAS", "ic"): mk_CAS_ic,
         ("CAS", "g"): mk_CAS_g,
-        ("CAS", "bz"): mk_CAS_bz,
-        ("CAS", "bxz"): mk_CAS_bxz,
-        ("CAS", "bxc"): mk_CAS_bxc,
-        ("CAS", "biz"): mk_CAS_biz,
-        ("CAS", "bic"): mk_CAS_bic,
         ("IRS", "z"): mk_IRS_z,
         ("IRS", "c"): mk_IRS_c,
         ("IRS", "xz"): mk_IRS_xz,
@@ -3182,11 +1848,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("IRS", "iz"): mk_IRS_iz,
         ("IRS", "ic"): mk_IRS_ic,
         ("IRS", "g"): mk_IRS_g,
-        ("IRS", "bz"): mk_IRS_bz,
-        ("IRS", "bxz"): mk_IRS_bxz,
-        ("IRS", "bxc"): mk_IRS_bxc,
-        ("IRS", "biz"): mk_IRS_biz,
-        ("IRS", "bic"): mk_IRS_bic,
         ("IMA", "z"): mk_IMA_z,
         ("IMA", "c"): mk_IMA_c,
         ("IMA", "xz"): mk_IMA_xz,
@@ -3194,11 +1855,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("IMA", "iz"): mk_IMA_iz,
         ("IMA", "ic"): mk_IMA_ic,
         ("IMA", "g"): mk_IMA_g,
-        ("IMA", "bz"): mk_IMA_bz,
-        ("IMA", "bxz"): mk_IMA_bxz,
-        ("IMA", "bxc"): mk_IMA_bxc,
-        ("IMA", "biz"): mk_IMA_biz,
-        ("IMA", "bic"): mk_IMA_bic,
         ("STX", "z"): mk_STX_z,
         ("STX", "c"): mk_STX_c,
         ("STX", "xz"): mk_STX_xz,
@@ -3206,11 +1862,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("STX", "iz"): mk_STX_iz,
         ("STX", "ic"): mk_STX_ic,
         ("STX", "g"): mk_STX_g,
-        ("STX", "bz"): mk_STX_bz,
-        ("STX", "bxz"): mk_STX_bxz,
-        ("STX", "bxc"): mk_STX_bxc,
-        ("STX", "biz"): mk_STX_biz,
-        ("STX", "bic"): mk_STX_bic,
         ("MPY", "z"): mk_MPY_z,
         ("MPY", "c"): mk_MPY_c,
         ("MPY", "xz"): mk_MPY_xz,
@@ -3218,11 +1869,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("MPY", "iz"): mk_MPY_iz,
         ("MPY", "ic"): mk_MPY_ic,
         ("MPY", "g"): mk_MPY_g,
-        ("MPY", "bz"): mk_MPY_bz,
-        ("MPY", "bxz"): mk_MPY_bxz,
-        ("MPY", "bxc"): mk_MPY_bxc,
-        ("MPY", "biz"): mk_MPY_biz,
-        ("MPY", "bic"): mk_MPY_bic,
         ("DIV", "z"): mk_DIV_z,
         ("DIV", "c"): mk_DIV_c,
         ("DIV", "xz"): mk_DIV_xz,
@@ -3230,11 +1876,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("DIV", "iz"): mk_DIV_iz,
         ("DIV", "ic"): mk_DIV_ic,
         ("DIV", "g"): mk_DIV_g,
-        ("DIV", "bz"): mk_DIV_bz,
-        ("DIV", "bxz"): mk_DIV_bxz,
-        ("DIV", "bxc"): mk_DIV_bxc,
-        ("DIV", "biz"): mk_DIV_biz,
-        ("DIV", "bic"): mk_DIV_bic,
         ("LDX", "z"): mk_LDX_z,
         ("LDX", "c"): mk_LDX_c,
         ("LDX", "xz"): mk_LDX_xz,
@@ -3242,11 +1883,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("LDX", "iz"): mk_LDX_iz,
         ("LDX", "ic"): mk_LDX_ic,
         ("LDX", "g"): mk_LDX_g,
-        ("LDX", "bz"): mk_LDX_bz,
-        ("LDX", "bxz"): mk_LDX_bxz,
-        ("LDX", "bxc"): mk_LDX_bxc,
-        ("LDX", "biz"): mk_LDX_biz,
-        ("LDX", "bic"): mk_LDX_bic,
     }
     DP_OF = {"LDA": "DLD", "STA": "DST", "ADD": "DAD", "SUB": "DSB"}
     # --- END GENERATED
@@ -3263,17 +1899,9 @@ def build(cfg, M, bus, clock, devtab, ic):
             return illegal(w)
         if DP and name in DP_OF:
             name = DP_OF[name]
-        cur = w & 0o1000
         if w & 0x8000 and not (w & 0x4000 or EXT or big):
-            mode = "ic" if cur else "iz"
-        elif big and not EXT:
-            if w & 0x8000:
-                mode = "g" if w & 0x4000 else ("bic" if cur else "biz")
-            elif w & 0x4000:
-                mode = "bxc" if cur else "bxz"
-            else:
-                mode = "c" if cur else "bz"
-        elif w & 0x8000:
+            mode = "ic" if w & 0o1000 else "iz"
+        elif w & 0x8000 or (big and not EXT and (w & 0x4000 or not w & 0o1000)):
             mode = "g"
         elif w & 0x4000:
             mode = "xc" if w & 0o1000 else "xz"
@@ -3463,67 +2091,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         return h
 
     # ------------------------------------------------------------- shifts
-    def mk_plain_shift(name, n, cost):
-        """The common shifts in closed form (the general handler below shifts a
-        place at a time): C is the last bit shifted out (unchanged for n = 0), SC
-        ends holding B's low bits."""
-        if name == "LGL":
-            def h():
-                nonlocal A, C, SC
-                if n:
-                    C = (A >> (16 - n)) & 1 if n <= 16 else 0
-                    A = (A << n) & 0xFFFF
-                SC = B & 0o77
-                return cost
-        elif name == "LGR":
-            def h():
-                nonlocal A, C, SC
-                if n:
-                    C = (A >> (n - 1)) & 1
-                    A >>= n
-                SC = B & 0o77
-                return cost
-        elif name == "ARS":
-            def h():
-                nonlocal A, C, SC
-                if n:
-                    v = A - ((A & 0x8000) << 1)
-                    C = (v >> (n - 1)) & 1
-                    A = (v >> n) & 0xFFFF
-                SC = B & 0o77
-                return cost
-        elif name == "LLL":
-            def h():
-                nonlocal A, B, C, SC
-                if n:
-                    v = (A << 16) | B
-                    C = (v >> (32 - n)) & 1 if n <= 32 else 0
-                    v = (v << n) & 0xFFFFFFFF
-                    A = v >> 16; B = v & 0xFFFF
-                SC = B & 0o77
-                return cost
-        elif name == "LRL":
-            def h():
-                nonlocal A, B, C, SC
-                if n:
-                    v = (A << 16) | B
-                    C = (v >> (n - 1)) & 1
-                    v >>= n
-                    A = v >> 16; B = v & 0xFFFF
-                SC = B & 0o77
-                return cost
-        else:                   # LRS: A and B less B's bit 1, 31 bits, arithmetic
-            def h():
-                nonlocal A, B, C, SC
-                if n:
-                    v = ((A - ((A & 0x8000) << 1)) << 15) | (B & 0x7FFF)
-                    C = (v >> (n - 1)) & 1
-                    v >>= n
-                    A = (v >> 15) & 0xFFFF; B = (B & 0x8000) | (v & 0x7FFF)
-                SC = B & 0o77
-                return cost
-        return h
-
     def decode_shift(w):
         fn = (w >> 6) & 0o17
         name, long_, rot, arith, left = ISA.SHIFTS[fn]
@@ -3531,8 +2098,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         cost = ISA.FETCH + ISA.SHIFT_EXTRA + n * ISA.SHIFT_PER_PLACE
         if not model.full_516 and "/" in name:
             return illegal(w)
-        if name in ("LGL", "LGR", "ARS", "LLL", "LRL", "LRS"):
-            return mk_plain_shift(name, n, cost)
         def h():
             nonlocal A, B, C, SC
             if long_:
@@ -3602,68 +2167,9 @@ def build(cfg, M, bus, clock, devtab, ic):
         return h
 
     # ------------------------------------------------------------- skips
-    # The skips that test one thing (nearly all of them), each inline: skip when the
-    # test fails, or (the reversed code, bit '1000) when it holds.
-    def s_plus():               # SPL: A plus
-        nonlocal P
-        if not A & 0x8000: P = (P + 1) & pmask
-        return SKIP_COST
-    def s_minus():              # SMI
-        nonlocal P
-        if A & 0x8000: P = (P + 1) & pmask
-        return SKIP_COST
-    def s_even():               # SLZ
-        nonlocal P
-        if not A & 1: P = (P + 1) & pmask
-        return SKIP_COST
-    def s_odd():                # SLN
-        nonlocal P
-        if A & 1: P = (P + 1) & pmask
-        return SKIP_COST
-    def s_zero():               # SZE
-        nonlocal P
-        if not A: P = (P + 1) & pmask
-        return SKIP_COST
-    def s_nonzero():            # SNZ
-        nonlocal P
-        if A: P = (P + 1) & pmask
-        return SKIP_COST
-    def s_c_reset():            # SRC
-        nonlocal P
-        if not C: P = (P + 1) & pmask
-        return SKIP_COST
-    def s_c_set():              # SSC
-        nonlocal P
-        if C: P = (P + 1) & pmask
-        return SKIP_COST
-    def s_always():             # SKP (and a parity test: no parity errors)
-        nonlocal P
-        P = (P + 1) & pmask
-        return SKIP_COST
-    def s_never():
-        return SKIP_COST
-    def mk_switch_skips(bit):   # SR1-SR4 / SS1-SS4
-        def reset():
-            nonlocal P
-            if not SS & bit: P = (P + 1) & pmask
-            return SKIP_COST
-        def set_():
-            nonlocal P
-            if SS & bit: P = (P + 1) & pmask
-            return SKIP_COST
-        return reset, set_
-    ONE_TEST_SKIPS = {0o400: (s_plus, s_minus), 0o100: (s_even, s_odd),
-                      0o040: (s_zero, s_nonzero), 0o001: (s_c_reset, s_c_set),
-                      0o200: (s_always, s_never), 0: (s_always, s_never)}
-    for bit in ISA.SENSE_SWITCH_BITS.values():
-        ONE_TEST_SKIPS[bit] = mk_switch_skips(bit)
-
     def decode_skip(w):
         rev = w & 0o1000
         bits = w & 0o777
-        one = ONE_TEST_SKIPS.get(bits)
-        if one is not None:
-            return one[1 if rev else 0]
         def cond():
             return ((bits & 0o400 and A & 0x8000) or (bits & 0o100 and A & 1) or
                     (bits & 0o040 and A) or (bits & SS) or (bits & 0o001 and C) or

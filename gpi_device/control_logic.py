@@ -122,11 +122,10 @@ class ControlLogic:
     def null_lines(self):
         """The error lines as an I/O instruction sees them.
 
-        With advance events the lines are sampled in those events (every
-        ADVANCE_PERIOD_US while the plant moves; at rest they cannot change) and held
-        in between, so what SKS 01 / OCP 06 observe changes only inside events -- the
-        clock's contract that makes idle-loop skipping exact.  Without them the plant
-        is read live."""
+        With periodic advance events the lines are sampled in those events (every
+        ADVANCE_PERIOD_US) and held in between, so what SKS 01 / OCP 06 observe
+        changes only inside events -- the clock's contract that makes idle-loop
+        skipping exact.  Without them the plant is read live."""
         if self.advance_period_us and self._lines is not None:
             return self._lines
         return self._sample()

@@ -32,9 +32,8 @@ AXIS_INCREMENT_DELAY_US = 4.0
 # Tracking A/D count clock: 50 cps (constants.TRACK_CLOCK_HZ), one count per 20 ms ->
 # full scale (1023 counts) in about 20.5 s, the report's "up to 20 seconds" (2.7.2).
 TRACK_PERIOD_US = 1e6 / _C.TRACK_CLOCK_HZ
-# Plant advance: a tick on the plant's 1 ms grid while the plant moves, so that the
-# null lines the program sees change only in events; none while the plant is at
-# rest (control_logic).  None disables it (plant read live, advanced lazily).
+# Periodic plant advance (keeps the plant's own time close to machine time even when
+# the program does not touch the GPI); None disables it (plant advanced lazily).
 ADVANCE_PERIOD_US = 1_000.0
 
 

@@ -34,8 +34,9 @@ ROOT = Path(__file__).resolve().parents[1]
 #: so that an installed ddp116 finds it.
 DEFAULT_PROGRAM = [source(p) for p in (
     "exec/ttyx.dap", "cmds/modes.dap", "cmds/grip.dap", "cmds/type.dap", "cmds/move.dap",
-    "manip/manio.dap", "manip/hand.dap", "lib/arith.dap", "lib/tty.dap",
-    "tables/install.dap", "tables/grid.dap")]
+    "cmds/hvar.dap",
+    "manip/manio.dap", "manip/hand.dap", "manip/obst.dap", "lib/arith.dap",
+    "lib/tty.dap", "tables/install.dap", "tables/grid.dap")]
 
 SOURCE_TYPES = (".dap", ".asm", ".src")
 OBJECT_TYPES = (".obj",)

@@ -60,7 +60,7 @@ DP_OF = {"LDA": "DLD", "STA": "DST", "ADD": "DAD", "SUB": "DSB"}
 IRS_LOOP_BODY = ("P", "v = (M[ea] + 1) & 0xFFFF\nWRITE(v)\nif not v:\n    P = (P + 1) & pmask\n"
                       "elif not (M[P] - P + 1) & 0o777:\n"
                       "    return count_loop(ea, v, COST)")
-IRS_LOOP_MODES = ("z", "c", "bz")
+IRS_LOOP_MODES = ("z", "c")
 
 EA_PREFIX = {
     "z": "ea = addr",                                   # direct, sector 0
@@ -73,17 +73,8 @@ EA_PREFIX = {
     "ic": "ea = M[((P - 1) & 0o77000) | addr]\nif ea & 0xC000:\n    ea, n = EA(w)\n"
           "else:\n    ea &= pmask\n    n = INDIRECT",
     "g": "ea, n = EA(w)",                               # indirect (any depth)
-    # a 32K machine outside extended mode: sector 0 is that of P's 16K bank, and
-    # indexing and indirection stay in the bank (EA() does the same, more slowly)
-    "bz": "ea = ((P - 1) & 0o40000) | addr",
-    "bxz": "ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)",
-    "bxc": "y = ((P - 1) & 0o77000) | addr\nea = (y & 0o40000) | ((y + M[0]) & 0o37777)",
-    "biz": "y = ((P - 1) & 0o40000) | addr\nea = M[y]\nif ea & 0xC000:\n    ea, n = EA(w)\n"
-           "else:\n    ea |= y & 0o40000\n    n = INDIRECT",
-    "bic": "y = ((P - 1) & 0o77000) | addr\nea = M[y]\nif ea & 0xC000:\n    ea, n = EA(w)\n"
-           "else:\n    ea |= y & 0o40000\n    n = INDIRECT",
 }
-MODES_WITH_N = ("iz", "ic", "g", "biz", "bic")
+MODES_WITH_N = ("iz", "ic", "g")
 
 
 def cost_of(name: str) -> int:

@@ -143,8 +143,9 @@ def generate() -> str:
 GRID_TITLES = (
     ("GANG", "GRID ANGLES -180..180 DEG BY 15 (B2 REV)"),
     ("SPAN", "SP'S FIRST GRID ANGLE, -105 DEG, INSIDE GANG"),
-    ("LSIN", "L SIN FSP, FSP = -105..105 BY 15 (B8 IN)"),
-    ("LCOS", "L COS FSP (B8 IN)"),
+    ("LSIN", "L SIN FSP, FSP = -105..105 BY 15 (B8 IN); INSIDE MSIN"),
+    ("", "WHEN L = M (THE SAME WORDS)"),
+    ("LCOS", "L COS FSP (B8 IN); INSIDE MCOS WHEN L = M"),
     ("MSIN", "M SIN FEP, FEP = -180..180 BY 15 (B8 IN)"),
     ("MCOS", "M COS FEP (B8 IN)"),
     ("XRCH", "BOUNDARY TABLE: ABS(MX) AT MOST XRCH (B8 IN); THE TRAVEL"),
@@ -158,6 +159,7 @@ GRID_TITLES = (
     ("", "ZERO FLAG, NO WP ALLOWED (DOCS/HARDWARE.MD, DERIVATION)"),
     ("GNSP", "NUMBER OF SP GRID ANGLES"),
     ("GNEP", "NUMBER OF EP GRID ANGLES"),
+    ("OBSM", "OBSTACLE MARGIN, B8 IN (EFFECTIVE BOUNDS, 3.3.4.3.1)"),
 )
 
 
@@ -176,7 +178,7 @@ def generate_grid() -> str:
     cards.append("*")
     for lab in ("GANG", "SPAN", "LSIN", "LCOS", "MSIN", "MCOS", "XRCH", "YRCH", "ZRCH",
                 "SRLO", "SRHI", "CTAB",
-                "GNSP", "GNEP"):
+                "GNSP", "GNEP", "OBSM"):
         cards.append(_card("", "SUBR", lab))
     cards.append(_card("", "REL", ""))
 
@@ -185,10 +187,16 @@ def generate_grid() -> str:
     for k, (a, w) in enumerate(zip(H.GRID_EP, words["GANG"])):
         label = "GANG" if k == 0 else ("SPAN" if k == H.SP_OFFSET else "")
         dec(label, w, C.ANGLE, f"{a:g} DEG")
-    for lab, angles in (("LSIN", H.GRID_SP), ("LCOS", H.GRID_SP),
-                        ("MSIN", H.GRID_EP), ("MCOS", H.GRID_EP)):
+    sp_rows = slice(H.SP_OFFSET, H.SP_OFFSET + H.N_SP)
+    shared = all(words[lm] == words[mm][sp_rows] for lm, mm in (("LSIN", "MSIN"),
+                                                                 ("LCOS", "MCOS")))
+    tables = (("MSIN", "LSIN"), ("MCOS", "LCOS")) if shared else (
+        ("LSIN", None), ("LCOS", None), ("MSIN", None), ("MCOS", None))
+    for lab, inner in tables:
+        angles = H.GRID_EP if lab[0] == "M" else H.GRID_SP
         for k, (a, w) in enumerate(zip(angles, words[lab])):
-            dec(lab if k == 0 else "", w, C.LINEAR, f"{a:g} DEG")
+            name = lab if k == 0 else (inner if inner and k == H.SP_OFFSET else "")
+            dec(name, w, C.LINEAR, f"{a:g} DEG")
     for lab, text in (("XRCH", "X"), ("YRCH", "Y"), ("ZRCH", "Z")):
         dec(lab, words[lab], C.LINEAR, f"ABS({text}) REACHABLE")
     for lab in ("SRLO", "SRHI"):
@@ -200,6 +208,7 @@ def generate_grid() -> str:
                            f"SP {sp:g} EP {ep:g} {what}"))
     cards.append(_card("GNSP", "DEC", str(H.N_SP), "SP ANGLES"))
     cards.append(_card("GNEP", "DEC", str(H.N_EP), "EP ANGLES"))
+    dec("OBSM", C.inches_to_word(C.OBSTACLE_MARGIN), C.LINEAR, "IN")
     cards.append(_card("", "END", ""))
     text = "\n".join(cards) + "\n"
     for line in text.split("\n")[:-1]:

@@ -7,6 +7,11 @@ nearest one at or below the instruction's address.  Subroutines are the program'
 entry points (the linker's map) and, for DAP sources, every label that some JST in
 memory calls.  Code below the first one is charged to (before first entry).
 Cycles are exact; the instruction column counts a skipped device-wait loop once.
+
+Under the table, the report's time budgets (section 4.2) as measured in the run:
+every GRID call from its entry to its return ("approximately 80 msec"), and every
+HOPOUT's computation from its entry to the output (OUTMAN) or to its return when
+nothing moves (an evasion: "seldom more than two seconds").
 """
 from __future__ import annotations
 
@@ -15,6 +20,45 @@ import sys
 
 from tools.boot import BootError, Setup, build_parser as boot_parser
 from tools.outfiles import write_atomic
+
+
+#: (routine, where its span ends besides its return, limit in seconds, what)
+BUDGETS = (("GRID", None, 0.080, "GRID, a call"),
+           ("HOPOUT", "OUTMAN", 2.0, "HOPOUT up to the output (evasion)"))
+
+
+class Spans:
+    """Inclusive machine time of a non-re-entrant routine: from the instruction after
+    its entry word to the return address JST left there (or another routine's entry)."""
+
+    def __init__(self, memory, symbols: dict[str, int], half_us: float):
+        self.memory, self.half_us = memory, half_us
+        self.watch = {}
+        for name, stop, limit, what in BUDGETS:
+            if name in symbols:
+                self.watch[symbols[name] + 1] = (name, symbols.get(stop), limit, what)
+        self.open: dict[str, tuple] = {}
+        self.spans: dict[str, list[float]] = {name: [] for name, *_ in BUDGETS}
+
+    def tracer(self, cyc, p):
+        for name, (start, ends) in list(self.open.items()):
+            if p in ends:
+                self.spans[name].append((cyc - start) * self.half_us / 1e6)
+                del self.open[name]
+        if p in self.watch:
+            name, stop, _, _ = self.watch[p]
+            ret = self.memory[p - 1] & 0o77777
+            self.open[name] = (cyc, {ret} | ({stop + 1} if stop is not None else set()))
+
+    def report(self) -> str:
+        out = []
+        for name, _, limit, what in BUDGETS:
+            t = self.spans[name]
+            if t:
+                out.append(f"budget: {what}: {len(t)} time(s), longest {max(t) * 1000:.1f} ms"
+                           f" (report: {limit * 1000:.0f} ms)"
+                           + ("" if max(t) <= limit else "  ** OVER **"))
+        return "\n".join(out)
 
 
 class Profile:
@@ -104,18 +148,27 @@ def main(argv) -> int:
         print(f"ddp116 profile: {e}", file=sys.stderr)
         return 2
     m = setup.machine
-    prof = Profile(subroutines(m.memory, setup.loaded), m.clock.half_us)
+    subs = subroutines(m.memory, setup.loaded)
+    prof = Profile(subs, m.clock.half_us)
+    spans = Spans(m.memory, subs, m.clock.half_us)
+
+    def tracer(cyc, p, *rest):
+        prof.tracer(cyc, p, *rest)
+        spans.tracer(cyc, p)
     devnull = open("/dev/null", "w") if not args.transcript else None
     if devnull:
         setup.session.out = devnull
     try:
-        setup.session.run(tracer=prof.tracer)
+        setup.session.run(tracer=tracer)
     finally:
         prof.finish(m.cpu.cycles)
         setup.close()
         if devnull:
             devnull.close()
     text = prof.table(args.top)
+    budgets = spans.report()
+    if budgets:
+        text += "\n" + budgets
     if args.output:
         write_atomic(args.output, text + "\n", inputs=args.program, what="--output")
     else:

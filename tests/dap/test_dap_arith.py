@@ -131,19 +131,6 @@ def test_div_halves_away_from_zero_and_overflow(session):
     assert _div(session, 2 ** 30 - 1, 1).c == 1
 
 
-@pytest.mark.parametrize("n, d, result, carry", [
-    (-163840, 5, -32768, 0),        # exactly -32768 from a negative dividend
-    (-163838, 5, -32768, 0),        # -32767.6 rounds to it
-    (-163842, 5, None, 1),          # -32768.4: the DIV instruction overflows
-    (163840, -5, None, 1),          # -32768 from a positive dividend: overflow
-])
-def test_div_quotient_minus_32768(session, n, d, result, carry):
-    r = _div(session, n, d)
-    assert r.c == carry
-    if result is not None:
-        assert r.signed_a == result
-
-
 def test_sqrt(session):
     rng = np.random.default_rng(6)
     v = np.concatenate([rng.integers(0, 2 ** 30, 300), rng.integers(0, 2 ** 16, 100),

@@ -29,7 +29,7 @@ from gpi_device.gpi import GPI_ADDRESS  # noqa: E402
 from tools.arm import attach_arm  # noqa: E402
 
 LIBS = harness.LIBRARY + ("tables/install.dap", "manip/manio.dap", "tables/grid.dap",
-                          "manip/hand.dap")
+                          "manip/hand.dap", "manip/obst.dap")
 
 
 class MeteredPlant(ServoPlant):

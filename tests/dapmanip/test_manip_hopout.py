@@ -65,7 +65,7 @@ def test_hopout_out_of_reach_types_a_message_and_nothing_moves():
     s.put("FHV", [C.inches_to_word(v) for v in (140.0, 100.0, -80.0)] + [0, 0])
     r = s.call("HOPOUT", limit_s=5)
     assert r.a == 2
-    assert r.printed == "\r\nOUT OF REACH"
+    assert r.printed == "OUT OF REACH"
     s.idle(1.0)
     assert list(s.gpi.logic.buffers) == buffers
     assert not s.gpi.logic.computer_control
