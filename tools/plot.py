@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import os
 import sys
 from pathlib import Path
 
@@ -28,8 +29,15 @@ class PlotError(Exception):
     pass
 
 
+def _regular(path: Path) -> None:
+    """A CSV is read whole: refuse what never ends (/dev/zero, a pipe)."""
+    if path.exists() and not path.is_file():
+        raise PlotError(f"cannot read {path}: not a regular file")
+
+
 def read_trajectory(path: Path) -> dict[str, np.ndarray]:
     """Points (n, 3) of the shoulder, elbow, wrist and hand, and the times (n,)."""
+    _regular(path)
     try:
         with open(path, newline="") as f:
             rows = list(csv.DictReader(f))
@@ -69,6 +77,7 @@ def parse_obstacle(text: str) -> tuple[float, ...]:
 
 def read_obstacles(path: Path) -> list[tuple[float, ...]]:
     """A CSV with the columns LX HX LY HY Z (a NAME column may come first)."""
+    _regular(path)
     try:
         with open(path, newline="") as f:
             rows = list(csv.DictReader(f))
@@ -118,8 +127,15 @@ def draw(track: dict, obstacles, out: Path, title: str) -> None:
                  + (f", {len(obstacles)} obstacle{'s' if len(obstacles) != 1 else ''}"
                     if obstacles else ""))
     fig.tight_layout()
-    fig.savefig(out)
-    plt.close(fig)
+    # through a temporary file and a rename: a failed or stopped run leaves no half picture
+    tmp = out.with_name(f".{out.name}.tmp{out.suffix}")
+    try:
+        fig.savefig(tmp)
+        os.replace(tmp, out)
+    finally:
+        plt.close(fig)
+        if tmp.exists():
+            tmp.unlink()
 
 
 def build_parser():

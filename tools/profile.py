@@ -19,7 +19,7 @@ import bisect
 import sys
 
 from tools.boot import BootError, Setup, build_parser as boot_parser
-from tools.outfiles import write_atomic
+from tools.outfiles import UserError, check_not_input, write_atomic
 
 
 #: (routine, where its span ends besides its return, limit in seconds, what)
@@ -143,8 +143,12 @@ def main(argv) -> int:
     args = build_parser().parse_args(argv)
     args.speed = "max"
     try:
+        if args.top is not None and args.top < 1:
+            raise BootError(f"--top {args.top}: give 1 or more routines")
+        if args.output:                     # refused before the run, not after it
+            check_not_input(args.output, args.program, "--output")
         setup = Setup(args, interactive_allowed=False)
-    except BootError as e:
+    except UserError as e:
         print(f"ddp116 profile: {e}", file=sys.stderr)
         return 2
     m = setup.machine

@@ -248,12 +248,15 @@ def test_a_binary_image_gets_one_line(tmp_path, capsys):
     (["boot", "--speed", "nan"], "--speed nan"),
     (["boot", "--speed", "1e-300"], "--speed 1e-300"),
     (["boot", "--no-arm", "--trajectory", "{d}/t.csv"], "not with --no-arm"),
+    (["profile", "--top", "-5"], "--top -5: give 1 or more"),
+    (["profile", "{latin}", "--output", "{latin}"], "is also an input"),
+    (["link", "{d}"], "Is a directory"),
 ])
 def test_bad_files_and_values_get_one_line(tmp_path, capsys, argv, message):
     latin = tmp_path / "latin.txt"
     latin.write_bytes(b"# caf\xe9\nq\n")
     argv = [a.format(d=tmp_path, latin=latin) for a in argv]
-    if argv[0] == "boot":
+    if argv[0] in ("boot", "profile"):
         argv += ["--keys", "q"] if "--keys" not in argv else []
     status, err = run(capsys, *argv)
     assert status == 2 and message in one_line(err)
@@ -401,3 +404,58 @@ def test_two_runs_cannot_write_one_transcript(tmp_path):
         first.wait(60)
     assert tr.read_text().startswith("\nMANIPULATOR TTY EXEC\n")
     assert os.path.getsize(tr) > 0
+
+
+@pytest.mark.slow
+def test_a_breaker_trip_is_reported_by_boot(tmp_path, capsys, monkeypatch):
+    """A breaker that trips at any motion (its limit lowered): boot says so at the end."""
+    from manipulator_model import constants as C
+    monkeypatch.setattr(C, "BREAKER", C.BREAKER._replace(trip_amps=0.5))
+    status, err = run(capsys, "boot", "--speed", "max", "--keys", "M A X 2 T\nT 5")
+    assert status == 3              # the arm never arrives: ASSIST, and 'T 5' waits
+    assert "ddp116 boot: the arm's breaker tripped 1 time(s), first at " in one_line(err)
+    assert "(last printed: 'ASSIST')" in err
+
+
+def test_ctrl_c_on_the_terminal_ends_boot_cleanly(tmp_path):
+    """Typed on a real terminal (a pty): Ctrl-C ends the session, status 130, the
+    terminal settings restored, no traceback."""
+    import fcntl
+    import pty
+    import select
+    import termios
+    master, slave = pty.openpty()
+    before = termios.tcgetattr(slave)
+    p = subprocess.Popen([sys.executable, "-m", "tools.cli", "boot", str(DEMO), "--no-arm",
+                          "--speed", "max"], cwd=ROOT, stdin=slave, stdout=slave,
+                         stderr=slave, start_new_session=True,
+                         preexec_fn=lambda: fcntl.ioctl(0, termios.TIOCSCTTY, 0))
+    out = b""
+
+    def read(until, seconds=60):
+        nonlocal out
+        t0 = time.monotonic()
+        while until not in out and time.monotonic() - t0 < seconds:
+            if select.select([master], [], [], 0.2)[0]:
+                out += os.read(master, 4096)
+    try:
+        read(b"TYPE A LINE")
+        os.write(master, b"\x03")
+        assert p.wait(60) == 130
+        read(b"interrupted", 5)
+        after = termios.tcgetattr(slave)
+    finally:
+        p.kill()
+        os.close(master)
+        os.close(slave)
+    text = out.decode("ascii", "replace")
+    assert "Traceback" not in text and "ddp116 boot: interrupted" in text
+    assert after[3] == before[3]                            # cooked mode again
+
+
+@pytest.mark.parametrize("name", ["/dev/zero", "{d}"])
+def test_plot_refuses_what_is_not_a_file(tmp_path, capsys, name):
+    pytest.importorskip("matplotlib")
+    status, err = run(capsys, "plot", name.format(d=tmp_path), "-o", tmp_path / "p.svg")
+    assert status == 2 and "cannot read" in one_line(err)
+    assert not (tmp_path / "p.svg").exists()
