@@ -26,6 +26,8 @@ QUICK = 6           # seeds per generator in the everyday run
 LONG = 150          # more under slow
 SECONDS = 30        # any single command: a hang guard, not a speed assertion
 DEMO = ROOT / "dap_src" / "demo" / "hello.dap"
+SEEDS = [*range(QUICK),
+         *(pytest.param(seed, marks=pytest.mark.slow) for seed in range(QUICK, QUICK + LONG))]
 
 NASTY_NUMBERS = ["0", "-1", "'777777", "'100000", "99999999999999999999", "1E99999999",
                  "1B-9999999", "1E309", "$FFFFF", "0x", "'", "-", "+.", "1..2", "\u00b2",
@@ -113,15 +115,10 @@ def check_asm(capsys, tmp_path, seed):
     assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
 
 
-@pytest.mark.parametrize("seed", range(QUICK))
+@pytest.mark.parametrize("seed", SEEDS)
 def test_asm_mutated_sources(capsys, tmp_path, seed):
     check_asm(capsys, tmp_path, seed)
 
-
-@pytest.mark.slow
-@pytest.mark.parametrize("seed", range(QUICK, QUICK + LONG))
-def test_asm_mutated_sources_long(capsys, tmp_path, seed):
-    check_asm(capsys, tmp_path, seed)
 
 
 # --- boot: corrupted tapes and images --------------------------------------------------------
@@ -173,15 +170,10 @@ def check_tape(capsys, tmp_path, hello, seed):
         assert machine.memory[a] == w, f"corrupt load accepted: '{a:o}"
 
 
-@pytest.mark.parametrize("seed", range(QUICK))
+@pytest.mark.parametrize("seed", SEEDS)
 def test_boot_corrupted_tapes(capsys, tmp_path, hello, seed):
     check_tape(capsys, tmp_path, hello, seed)
 
-
-@pytest.mark.slow
-@pytest.mark.parametrize("seed", range(QUICK, QUICK + LONG))
-def test_boot_corrupted_tapes_long(capsys, tmp_path, hello, seed):
-    check_tape(capsys, tmp_path, hello, seed)
 
 
 def check_image(capsys, tmp_path, hello, seed):
@@ -196,15 +188,10 @@ def check_image(capsys, tmp_path, hello, seed):
            [path], {0, 2, 3})
 
 
-@pytest.mark.parametrize("seed", range(QUICK))
+@pytest.mark.parametrize("seed", SEEDS)
 def test_boot_corrupted_images(capsys, tmp_path, hello, seed):
     check_image(capsys, tmp_path, hello, seed)
 
-
-@pytest.mark.slow
-@pytest.mark.parametrize("seed", range(QUICK, QUICK + LONG))
-def test_boot_corrupted_images_long(capsys, tmp_path, hello, seed):
-    check_image(capsys, tmp_path, hello, seed)
 
 
 # --- monitor: random scripts ---------------------------------------------------------------------
@@ -261,15 +248,10 @@ def check_monitor(capsys, tmp_path, hello, seed):
     ddp116(capsys, ["monitor", "--quiet", *options, script], [script, tape], {0, 2})
 
 
-@pytest.mark.parametrize("seed", range(QUICK))
+@pytest.mark.parametrize("seed", SEEDS)
 def test_monitor_random_scripts(capsys, tmp_path, hello, seed):
     check_monitor(capsys, tmp_path, hello, seed)
 
-
-@pytest.mark.slow
-@pytest.mark.parametrize("seed", range(QUICK, QUICK + LONG))
-def test_monitor_random_scripts_long(capsys, tmp_path, hello, seed):
-    check_monitor(capsys, tmp_path, hello, seed)
 
 
 # --- boot: random option values ---------------------------------------------------------------------
@@ -302,17 +284,12 @@ def check_options(capsys, tmp_path, seed):
     if "--keys" not in argv:
         argv += ["--keys", "ab"]
     status, _ = ddp116(capsys, argv, [src], {0, 2, 3})
-    for name in outs[:1]:
-        if status == 2:
-            assert not Path(name).exists() or Path(name).stat().st_size == 0
+    transcript = Path(outs[0])
+    if status == 2:                         # refused: nothing was written to it
+        assert not transcript.exists() or transcript.stat().st_size == 0
 
 
-@pytest.mark.parametrize("seed", range(QUICK))
+@pytest.mark.parametrize("seed", SEEDS)
 def test_boot_random_options(capsys, tmp_path, seed):
     check_options(capsys, tmp_path, seed)
 
-
-@pytest.mark.slow
-@pytest.mark.parametrize("seed", range(QUICK, QUICK + LONG))
-def test_boot_random_options_long(capsys, tmp_path, seed):
-    check_options(capsys, tmp_path, seed)
