@@ -279,12 +279,14 @@ class ServoPlant:
                       "grip_in", "rotation_deg", "breaker_tripped", "computer_control"])
 
     def record(self, csv_path, interval: float = 0.01) -> None:
-        """Record the trajectory to a CSV file, one row every ``interval`` seconds of
-        machine time (a multiple of dt) while anything changes, starting with the present
-        state; a row equal to the previous one but for the time is not written."""
+        """Record the trajectory to a CSV file (a path, or a text file already open with
+        newline=''), one row every ``interval`` seconds of machine time (a multiple of
+        dt) while anything changes, starting with the present state; a row equal to the
+        previous one but for the time is not written."""
         self.stop_recording()
         k = max(1, int(round(interval / self.dt)))
-        self._rec_file = open(csv_path, "w", newline="")
+        self._rec_file = (csv_path if hasattr(csv_path, "write")
+                          else open(csv_path, "w", newline=""))
         self._rec_writer = csv.writer(self._rec_file)
         self._rec_writer.writerow(self.CSV_COLUMNS)
         self._rec_every = k
