@@ -25,8 +25,9 @@ from typing import NamedTuple
 import numpy as np
 
 from . import constants as C
+from .kinematics import elbow_position, forward, wrist_position
 
-SP_AXIS, EP_AXIS, WP_AXIS, SR_AXIS = (C.AXIS_BY_NAME[n] for n in ("SP", "EP", "WP", "SR"))
+SP_AXIS, EP_AXIS, WP_AXIS = (C.AXIS_BY_NAME[n] for n in ("SP", "EP", "WP"))
 FLAG = math.inf          # a flagged grid time (the DAP program stores '77777)
 
 
@@ -289,7 +290,6 @@ class Box(NamedTuple):
 def pivots(mv, n: float | None = None) -> np.ndarray:
     """(4, 3): shoulder, elbow and wrist pivots and the hand (TEST's points)."""
     q = np.asarray(mv, dtype=float)
-    from .kinematics import elbow_position, forward, wrist_position
     g = C.GEOMETRY
     shoulder = np.array([g.MX0 + q[4], g.MY0 + q[5], g.MZ0 + q[6]])
     return np.stack([shoulder, elbow_position(q), wrist_position(q),
