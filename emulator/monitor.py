@@ -12,34 +12,60 @@ from pathlib import Path
 
 from . import isa
 from .devices.tape import TapeError, read_tape_file
+from .disasm import instruction, target as disasm_target
 from .machine import Machine
 from .symbols import Symbols
 
-HELP = """\
-Commands (numbers: 123 decimal, '177 octal, 0x7f hex; register and memory values are
-shown as six-digit octal words):
-  ptr [&]FILE       mount a tape in the high-speed reader (& = host text, ASCII mode)
-  ptp FILE          punch to FILE             lpt [&]FILE   line printer to FILE
-  type TEXT         queue keys on the teletype keyboard (\\r for RETURN)
-  g['ADDR]          set P (if given) and run until HLT, breakpoint or limit
-  cont              continue after a halt     s [N]  step N instructions
-  cl | clear        master clear              sbi N  press START N half-cycles from now
-  ss N V | ssN V    set sense switch N (1-4) to V (0/1)
-  a|b|x|p|c [V]     show or set a register    regs   show all registers
-  m ADDR[,VALUE]    examine or deposit memory; m ADDR-ADDR dumps a range
-  limit N           stop N half-cycles from now (limit off removes it)
-  break ADDR | unbreak ADDR | breaks
-  trace FILE | trace off                      time   machine time
-  status            device states             help   this text
-  q | quit          leave                     # ...  comment
-"""
+#: (words, usage, what it does): the help text, and ``help WORD`` for one command
+COMMANDS = [
+    (("ptr",), "ptr [&]FILE", "mount a tape in the high-speed reader (& = host text, ASCII)"),
+    (("ptp",), "ptp FILE", "punch to FILE"),
+    (("lpt",), "lpt [&]FILE", "line printer to FILE"),
+    (("type",), "type TEXT", "queue keys on the teletype keyboard (\\r for RETURN)"),
+    (("g", "go"), "g['ADDR]", "set P (if given) and run until HLT, breakpoint or limit"),
+    (("cont",), "cont", "continue after a halt"),
+    (("s", "step"), "s [N]", "step N instructions"),
+    (("cl", "clear"), "cl | clear", "master clear"),
+    (("sbi",), "sbi N", "press START N half-cycles from now"),
+    (("ss",), "ss N V | ssN V", "set sense switch N (1-4) to V (0/1)"),
+    (("a", "b", "x", "p", "c"), "a|b|x|p|c [V]", "show or set a register"),
+    (("regs",), "regs", "show all registers"),
+    (("m",), "m ADDR[,VALUE]", "examine or deposit memory; m ADDR-ADDR dumps a range"),
+    (("e", "examine"), "e [-m] ADDR[-ADDR] | e REG",
+     "SIMH: examine memory (-m: disassembled) or a register; numbers octal"),
+    (("d", "deposit"), "d ADDR VALUE | d REG VALUE", "SIMH: deposit; numbers octal"),
+    (("dis",), "dis ADDR[-ADDR]", "disassembly listing with labels (as e -m)"),
+    (("show",), "show [WHAT]", "SIMH: registers, cpu, devices, breaks, time, symbols, version"),
+    (("set",), "set WHAT VALUE", "SIMH: set ssN on|off, set limit N|off, set trace FILE|off"),
+    (("limit",), "limit N", "stop N half-cycles from now (limit off removes it)"),
+    (("break",), "break ADDR", "stop before the instruction at ADDR"),
+    (("unbreak",), "unbreak ADDR", "remove a breakpoint"),
+    (("breaks",), "breaks", "list the breakpoints"),
+    (("trace",), "trace FILE | trace off", "write every instruction executed to FILE"),
+    (("time",), "time", "machine time"),
+    (("status",), "status", "device states"),
+    (("help", "?"), "help [COMMAND]", "this text, or one command's"),
+    (("q", "quit", "exit"), "q | quit | exit", "leave"),
+    (("#",), "# ...", "comment"),
+]
+
+HELP = ("Commands (numbers: 123 decimal, '177 octal, 0x7f hex; an address may also be a "
+        "label of the\nprogram, LABEL or LABEL+n; register and memory values are shown as "
+        "six-digit octal words):\n"
+        + "".join(f"  {usage:<28} {text}\n" for _, usage, text in COMMANDS))
+
+
+#: machine time run at a time by g/cont without a limit, between looks at the teletype
+UNLIMITED_SLICE_S = 1.0
+ASR_DEVICE = 0o04
 
 
 class MonitorError(Exception):
     pass
 
 
-def parse_number(text: str) -> int:
+def parse_number(text: str, radix: int = 10) -> int:
+    """123 (in ``radix``: 10, or 8 for the SIMH words), '177 octal, 0x7f or $7f hex."""
     t = text.strip()
     neg = t.startswith("-")
     if neg:
@@ -52,7 +78,7 @@ def parse_number(text: str) -> int:
         elif t.startswith("$"):
             v = int(t[1:], 16)
         else:
-            v = int(t, 10)
+            v = int(t, radix)
     except ValueError:
         raise MonitorError(f"not a number: {text!r}") from None
     return -v if neg else v
@@ -106,7 +132,10 @@ class Monitor:
             "limit": self.c_limit, "break": self.c_break, "unbreak": self.c_unbreak,
             "breaks": self.c_breaks, "trace": self.c_trace, "time": self.c_time,
             "status": self.c_status, "help": self.c_help, "?": self.c_help,
-            "q": self.c_quit, "quit": self.c_quit,
+            "q": self.c_quit, "quit": self.c_quit, "exit": self.c_quit,
+            "e": self.c_examine, "examine": self.c_examine, "d": self.c_deposit,
+            "deposit": self.c_deposit, "dis": self.c_disassemble, "show": self.c_show,
+            "set": self.c_set,
         }
 
     def add_command(self, name: str, function, help_line: str = "") -> None:
@@ -197,13 +226,14 @@ class Monitor:
             raise MonitorError(f"unknown command {word!r} (type help)")
         cmd(rest)
 
-    def address(self, text: str) -> int:
+    def address(self, text: str, radix: int = 10) -> int:
         """An address as typed: a number, or a label of the program (LABEL, LABEL+n)."""
-        addr = self.symbols.resolve(text, parse_number)
+        number = (lambda t: parse_number(t, radix))
+        addr = self.symbols.resolve(text, number)
         if addr is None:
             if text.strip()[:1].isalpha():
                 raise MonitorError(f"not a number or label: {text.strip()!r}")
-            addr = parse_number(text)
+            addr = number(text)
         if not 0 <= addr < len(self.m.memory):
             raise MonitorError(f"address {text.strip()} outside memory")
         return addr
@@ -213,17 +243,17 @@ class Monitor:
         name = self.symbols.describe(addr)
         return f"'{addr:06o}" + (f" ({name})" if name else "")
 
-    def _range(self, arg: str) -> tuple[int, int]:
+    def _range(self, arg: str, radix: int = 10) -> tuple[int, int]:
         """ADDR or ADDR-ADDR (labels allowed, so LABEL-n is tried as one address)."""
         try:
-            a = self.address(arg)
+            a = self.address(arg, radix)
             return a, a
         except MonitorError as e:
             error = e
         for i, ch in enumerate(arg):
             if ch == "-" and i:
                 try:
-                    return self.address(arg[:i]), self.address(arg[i + 1:])
+                    return self.address(arg[:i], radix), self.address(arg[i + 1:], radix)
                 except MonitorError:
                     continue
         raise error
@@ -283,15 +313,17 @@ class Monitor:
         if self.limit is not None and cpu.cycles >= self.limit:
             self.say(f"{cpu.cycles:010d}: limit reached")
             return
-        tracer = self._tracer() if self.trace_file else None
+        tracer = self.tracer() if self.trace_file else None
         if steps is not None:
             reason = cpu.step(steps, tracer=tracer)
             self.c_regs("")
             return
         if self.runner is not None:
             reason = self.runner(self.limit, self.breakpoints, tracer)
-        else:
+        elif self.limit is not None:
             reason = cpu.run(self.limit, breakpoints=self.breakpoints, tracer=tracer)
+        else:
+            reason = self._run_unlimited(tracer)
         for w in self.m.bus.warnings:
             self.say(f"warning: {w}")
         self.m.bus.warnings.clear()
@@ -302,12 +334,41 @@ class Monitor:
         elif reason:
             self.say(f"stopped: {reason}")
 
-    def _tracer(self):
+    def _run_unlimited(self, tracer) -> str:
+        """Run without a limit, in slices: a program that waits for a key no one can
+        type (a script has no keyboard) stops instead of running the clock out."""
+        cpu = self.m.cpu
+        slice_ = self.m.clock.us(UNLIMITED_SLICE_S * 1e6)
+        while True:
+            reason = cpu.run(cpu.cycles + slice_, breakpoints=self.breakpoints, tracer=tracer)
+            if reason != "limit":
+                return reason
+            where = self._waiting_for_keys()
+            if where is not None:
+                return f"waiting for input at '{where:06o}"
+
+    def _waiting_for_keys(self) -> int | None:
+        """The address of the teletype input wait loop the program sits in when no key
+        is queued and nothing is scheduled that could bring one; else None."""
+        asr, cpu, mem = self.m.asr, self.m.cpu, self.m.memory
+        if asr.keys or asr.ready or asr.output_mode or self.m.clock.pending():
+            return None
+        p = cpu.p
+        for io in (p, (p - 1) % len(mem)):
+            w, nxt = mem[io], mem[(io + 1) % len(mem)]
+            is_wait = ((nxt & 0o176000) == 0o002000 and not nxt & 0o100000 and
+                       disasm_target(nxt, io + 1) == io)
+            if (w >> 10) & 0o17 == 0o14 and (w & 0o77) == ASR_DEVICE and is_wait:
+                return io
+        return None
+
+    def tracer(self):
+        """The function that writes the trace file's lines (one per instruction)."""
         f = self.trace_file
         describe = self.symbols.describe
         def tracer(cyc, p, w, a, b, x, c):
             name = describe(p)
-            f.write(f"{cyc:010d} {p:06o} {w:06o} {isa.mnemonic(w):<16} "
+            f.write(f"{cyc:010d} {p:06o} {w:06o} {instruction(w, p):<16} "
                     f"A={a:06o} B={b:06o} X={x:06o} C={c}{'  ' + name if name else ''}\n")
         return tracer
 
@@ -355,7 +416,7 @@ class Monitor:
         w = self.m.memory[r["P"]]
         self.say(f"P '{octal(r['P'])}  A '{octal(r['A'])}  B '{octal(r['B'])}  "
                  f"X '{octal(r['X'])}  C {r['C']}  PI {int(r['PI'])}  MASK '{octal(r['MASK'])}  "
-                 f"SS {sw}  next {octal(w)} {isa.mnemonic(w)}")
+                 f"SS {sw}  next {octal(w)} {instruction(w, r['P'])}")
 
     def c_mem(self, arg):
         if not arg:
@@ -407,9 +468,105 @@ class Monitor:
             self.say(f"'{dev.addresses[0]:02o} {dev.name}: {dev.status()}")
 
     def c_help(self, arg):
+        if arg:
+            word = arg.split()[0].lower()
+            for words, usage, text in COMMANDS:
+                if word in words:
+                    self.say(f"{usage}: {text}")
+                    return
+            for line in self.extra_help:
+                if line.split()[0].lower() == word:
+                    self.say(line)
+                    return
+            raise MonitorError(f"no command {word!r} (help lists them)")
         self.out.write(HELP)
         for line in self.extra_help:
             self.out.write(f"  {line}\n")
+
+    # --- SIMH words ----------------------------------------------------------------------
+    REGISTERS = ("a", "b", "x", "p", "c", "sc", "mask")
+
+    def c_examine(self, arg):
+        parts = arg.split()
+        if parts and parts[0].lower() == "-m":
+            return self.c_disassemble(" ".join(parts[1:]))
+        if len(parts) == 1 and parts[0].lower() in self.REGISTERS:
+            return self.c_reg(parts[0].lower(), "")
+        if not arg:
+            raise MonitorError("usage: e [-m] ADDR[-ADDR] | e REG")
+        lo, hi = self._memory_range(arg)
+        for a in range(lo, hi + 1):
+            name = self.symbols.by_address.get(a)
+            self.say(f"'{a:06o}: {octal(self.m.memory[a])}" + (f"  {name}" if name else ""))
+
+    def c_deposit(self, arg):
+        parts = arg.replace(",", " ").split()
+        if len(parts) != 2:
+            raise MonitorError("usage: d ADDR VALUE | d REG VALUE")
+        if parts[0].lower() in self.REGISTERS:
+            return self.c_reg(parts[0].lower(), str(parse_number(parts[1], 8)))
+        addr = self.address(parts[0], 8)
+        if not 0 <= addr < len(self.m.memory):
+            raise MonitorError(f"address '{addr:o} outside memory")
+        self.m.deposit(addr, [parse_number(parts[1], 8) & 0xFFFF])
+
+    def c_disassemble(self, arg):
+        from .disasm import listing
+        if not arg:
+            raise MonitorError("usage: dis ADDR[-ADDR]")
+        lo, hi = self._memory_range(arg)
+        for line in listing(self.m.memory, lo, hi, self.symbols, self.m.model.name):
+            self.say(line)
+
+    def _memory_range(self, arg):
+        lo, hi = self._range(arg, 8)      # SIMH's radix for this machine: octal
+        if not (0 <= lo <= hi < len(self.m.memory)):
+            raise MonitorError("address outside memory")
+        return lo, hi
+
+    def c_show(self, arg):
+        what = (arg.split() or ["registers"])[0].lower()
+        shows = {"registers": self.c_regs, "regs": self.c_regs, "cpu": self._show_cpu,
+                 "devices": self.c_status, "dev": self.c_status, "breaks": self.c_breaks,
+                 "break": self.c_breaks, "time": self.c_time, "symbols": self._show_symbols,
+                 "version": self._show_version}
+        if what not in shows:
+            raise MonitorError(f"show what? {', '.join(sorted(shows))}")
+        shows[what]("")
+
+    def _show_cpu(self, arg):
+        m = self.m
+        self.say(f"{m.model.name}, {len(m.memory)} words ({len(m.memory) // 1024}K), "
+                 f"{m.model.cycle_us} us cycle")
+        self.c_regs("")
+
+    def _show_symbols(self, arg):
+        if not self.symbols:
+            self.say("no symbols (boot a program assembled from sources, or an .img)")
+            return
+        for addr in sorted(self.symbols.by_address):
+            self.say(f"'{addr:06o} {self.symbols.by_address[addr]}")
+
+    def _show_version(self, arg):
+        from importlib.metadata import PackageNotFoundError, version
+        try:
+            self.say(f"ddp116 {version('ddp116')}")
+        except PackageNotFoundError:
+            self.say("ddp116 (not installed)")
+
+    def c_set(self, arg):
+        parts = arg.split()
+        if not parts:
+            raise MonitorError("usage: set ssN on|off | set limit N|off | set trace FILE|off")
+        what, rest = parts[0].lower(), parts[1:]
+        if what.startswith("ss") and what[2:].isdigit() and len(rest) == 1:
+            value = {"on": "1", "off": "0"}.get(rest[0].lower(), rest[0])
+            return self.c_ss(f"{what[2:]} {value}")
+        if what == "limit":
+            return self.c_limit(" ".join(rest))
+        if what == "trace":
+            return self.c_trace(" ".join(rest))
+        raise MonitorError(f"set what? ssN, limit, trace (not {what!r})")
 
     def c_quit(self, arg):
         self.quit = True

@@ -435,7 +435,7 @@ class Setup:
         self.session = Session(machine, self.monitor, speed=self.speed, lines=lines or [],
                                prompt=prompt, transcript=self.transcript,
                                interactive=self.interactive, max_seconds=max_s,
-                               stall_seconds=STALL_S)
+                               stall_seconds=STALL_S, start=start)
 
     def close(self):
         self.monitor.finish()
@@ -481,11 +481,13 @@ def boot(args) -> int:
         print(f"[{machine.model.name}, {len(machine.memory)} words; Ctrl-E for the console "
               "monitor, Ctrl-C ends]")
     try:
+        # the console monitor's breakpoints (Ctrl-E, break LABEL) stop the run
+        breaks = setup.monitor.breakpoints
         if setup.interactive:
             with raw_keyboard():
-                setup.session.run()
+                setup.session.run(breakpoints=breaks)
         else:
-            setup.session.run()
+            setup.session.run(breakpoints=breaks)
     finally:
         setup.close()
     print()

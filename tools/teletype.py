@@ -26,7 +26,8 @@ class Session:
     def __init__(self, machine, monitor, *, speed: float | None = 1.0, lines=None,
                  prompt: str | None = None, transcript=None, out=None,
                  interactive: bool = True, max_seconds: float | None = None,
-                 escape_stops: bool = False, stall_seconds: float | None = None):
+                 escape_stops: bool = False, stall_seconds: float | None = None,
+                 start: int | None = None):
         self.m = machine
         self.mon = monitor
         self.speed = speed
@@ -46,6 +47,8 @@ class Session:
         # scripted lines wait for the prompt; after this much machine time in input mode
         # without output and without the prompt the program waits for something else
         self.stall_seconds = stall_seconds
+        self.start = start                 # the program's start address, for 'restart'
+        self.loaded_memory = list(machine.memory) if start is not None else None
         machine.asr.on_print = self._print
 
     # --- teletype output -----------------------------------------------------------------
@@ -118,7 +121,10 @@ class Session:
             end = cpu.cycles + slice_
             if limit is not None:
                 end = min(end, limit)
-            reason = cpu.run(end, breakpoints=breakpoints, tracer=tracer)
+            trace = tracer
+            if trace is None and self.mon.trace_file is not None:
+                trace = self.mon.tracer()        # 'trace FILE' typed in the monitor
+            reason = cpu.run(end, breakpoints=breakpoints, tracer=trace)
             if reason not in ("limit", ""):
                 self.reason = reason
                 if self.escape_stops:
@@ -177,8 +183,8 @@ class Session:
     def _escape(self) -> bool:
         """The console monitor; returns False when the user quits."""
         with cooked_terminal():
-            self.out.write("\n[console monitor: 'cont' returns to the teletype, 'q' quits, "
-                           "'help' lists commands]\n")
+            self.out.write("\n[console monitor: 'cont' returns to the teletype, 'restart' "
+                           "starts the program again, 'q' quits, 'help' lists commands]\n")
             self.mon.echo = False
             while True:
                 try:
@@ -188,9 +194,36 @@ class Session:
                 word = line.strip().lower()
                 if word in ("cont", "c", "go", "g"):
                     return True
+                if word in ("cl", "clear") and not self._confirm(
+                        "master clear stops the program ('restart' starts it again); "
+                        "clear? [y/N] "):
+                    continue
+                if word == "restart":
+                    if self.start is None:
+                        self.out.write("?the program has no start address\n")
+                        continue
+                    self.restart()
+                    return True
                 self.mon.execute(line)
                 if self.mon.quit:
                     return False
+
+
+    def restart(self) -> None:
+        """The program as loaded (the memory it was booted with: a program that keeps
+        state in memory, such as the teletype mode, must not resume a stale one),
+        master clear, START at its start address."""
+        if self.loaded_memory is not None:
+            self.m.memory[:] = self.loaded_memory
+        self.m.master_clear()
+        self.m.cpu.p = self.start
+        self.out.write(f"[program reloaded, master clear, start at '{self.start:06o}]\n")
+
+    def _confirm(self, question: str) -> bool:
+        try:
+            return input(question).strip().lower() in ("y", "yes")
+        except EOFError:
+            return False
 
 
 class _NullContext:

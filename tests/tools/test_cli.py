@@ -76,3 +76,52 @@ def test_stay_on_the_keyboard_after_the_keys():
         if proc.poll() is None:
             proc.kill()
         os.close(master)
+
+
+def test_boot_monitor_labels_clear_asks_and_restart(tmp_path):
+    """Ctrl-E in boot: labels where addresses go, clear asks first, restart runs again."""
+    master, slave = pty.openpty()
+    proc = subprocess.Popen(DDP116 + ["boot", "--speed", "max"], stdin=slave, stdout=slave,
+                            stderr=slave, cwd=ROOT)
+    os.close(slave)
+
+    def monitor(line, until="MON> "):
+        os.write(master, line.encode() + b"\n")
+        return _read_until(master, until)
+    try:
+        _read_until(master, "EXEC\n> ")
+        os.write(master, b"\x05")
+        _read_until(master, "MON> ")
+        assert "'001000  ' " not in monitor("e -m TTYX")
+        text = monitor("e -m TTYX-TTYX+1")
+        assert text.splitlines()[1].startswith("'001000  ") and " TTYX " in text
+        # OUT1 is its return-address word (JST): its first instruction is OUT1+1
+        assert monitor("break OUT1+1").endswith("MON> ")
+        assert "(OUT1+1)" in monitor("breaks")
+        assert "clear? [y/N] " in monitor("clear", until="[y/N] ")
+        monitor("n")                                   # not cleared: the program goes on
+        monitor("cont", until="cont\n")
+        time.sleep(0.5)                                # the terminal back in raw mode
+        os.write(master, b"T")                         # echoing it calls OUT1
+        assert "breakpoint" in _read_until(master, "MON> ")
+        monitor("unbreak OUT1+1")
+        monitor(f"trace {tmp_path / 'trace.txt'}")
+        monitor("cont", until="cont\n")
+        time.sleep(0.5)
+        os.write(master, b" 5\r")
+        assert "X 0.00  Y 0.00  Z 0.00\n> " in _read_until(master, "Z 0.00\n> ")
+        os.write(master, b"\x05")
+        _read_until(master, "MON> ")
+        monitor("trace off")
+        trace = (tmp_path / "trace.txt").read_text().splitlines()
+        assert any(line.endswith("  OUT1+1") for line in trace)      # labels in the trace
+        os.write(master, b"restart\n")
+        assert "MANIPULATOR TTY EXEC\n> " in _read_until(master, "EXEC\n> ")
+        os.write(master, b"\x05")
+        _read_until(master, "MON> ")
+        os.write(master, b"q\n")
+        assert proc.wait(timeout=60) == 0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        os.close(master)
