@@ -1108,107 +1108,6 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 6 + n
         return h
 
-    def mk_CAS_z(w, addr):
-        def h():
-            nonlocal P
-            ea = addr
-            a = A ^ 0x8000
-            m = M[ea] ^ 0x8000
-            if a == m:
-                P = (P + 1) & pmask
-            elif a < m:
-                P = (P + 2) & pmask
-            return 6
-        return h
-
-    def mk_CAS_c(w, addr):
-        def h():
-            nonlocal P
-            ea = ((P - 1) & 0o77000) | addr
-            a = A ^ 0x8000
-            m = M[ea] ^ 0x8000
-            if a == m:
-                P = (P + 1) & pmask
-            elif a < m:
-                P = (P + 2) & pmask
-            return 6
-        return h
-
-    def mk_CAS_xz(w, addr):
-        def h():
-            nonlocal P
-            ea = (addr + M[0]) & xmask
-            a = A ^ 0x8000
-            m = M[ea] ^ 0x8000
-            if a == m:
-                P = (P + 1) & pmask
-            elif a < m:
-                P = (P + 2) & pmask
-            return 6
-        return h
-
-    def mk_CAS_xc(w, addr):
-        def h():
-            nonlocal P
-            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
-            a = A ^ 0x8000
-            m = M[ea] ^ 0x8000
-            if a == m:
-                P = (P + 1) & pmask
-            elif a < m:
-                P = (P + 2) & pmask
-            return 6
-        return h
-
-    def mk_CAS_iz(w, addr):
-        def h():
-            nonlocal P
-            ea = M[addr]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea &= pmask
-                n = INDIRECT
-            a = A ^ 0x8000
-            m = M[ea] ^ 0x8000
-            if a == m:
-                P = (P + 1) & pmask
-            elif a < m:
-                P = (P + 2) & pmask
-            return 6 + n
-        return h
-
-    def mk_CAS_ic(w, addr):
-        def h():
-            nonlocal P
-            ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea &= pmask
-                n = INDIRECT
-            a = A ^ 0x8000
-            m = M[ea] ^ 0x8000
-            if a == m:
-                P = (P + 1) & pmask
-            elif a < m:
-                P = (P + 2) & pmask
-            return 6 + n
-        return h
-
-    def mk_CAS_g(w, addr):
-        def h():
-            nonlocal P
-            ea, n = EA(w)
-            a = A ^ 0x8000
-            m = M[ea] ^ 0x8000
-            if a == m:
-                P = (P + 1) & pmask
-            elif a < m:
-                P = (P + 2) & pmask
-            return 6 + n
-        return h
-
     def mk_IRS_z(w, addr):
         def h():
             nonlocal P
@@ -1321,6 +1220,107 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 6 + n
         return h
 
+    def mk_CAS_z(w, addr):
+        def h():
+            nonlocal P
+            ea = addr
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6
+        return h
+
+    def mk_CAS_c(w, addr):
+        def h():
+            nonlocal P
+            ea = ((P - 1) & 0o77000) | addr
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6
+        return h
+
+    def mk_CAS_xz(w, addr):
+        def h():
+            nonlocal P
+            ea = (addr + M[0]) & xmask
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6
+        return h
+
+    def mk_CAS_xc(w, addr):
+        def h():
+            nonlocal P
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6
+        return h
+
+    def mk_CAS_iz(w, addr):
+        def h():
+            nonlocal P
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6 + n
+        return h
+
+    def mk_CAS_ic(w, addr):
+        def h():
+            nonlocal P
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6 + n
+        return h
+
+    def mk_CAS_g(w, addr):
+        def h():
+            nonlocal P
+            ea, n = EA(w)
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6 + n
+        return h
+
     def mk_IMA_z(w, addr):
         def h():
             nonlocal A
@@ -1420,86 +1420,6 @@ def build(cfg, M, bus, clock, devtab, ic):
                 write_low(ea, A)
             A = v
             return 6 + n
-        return h
-
-    def mk_STX_z(w, addr):
-        def h():
-            ea = addr
-            if ea & 0o37760:
-                M[ea] = M[0]
-            else:
-                write_low(ea, M[0])
-            return 4
-        return h
-
-    def mk_STX_c(w, addr):
-        def h():
-            ea = ((P - 1) & 0o77000) | addr
-            if ea & 0o37760:
-                M[ea] = M[0]
-            else:
-                write_low(ea, M[0])
-            return 4
-        return h
-
-    def mk_STX_xz(w, addr):
-        def h():
-            ea = (addr + M[0]) & xmask
-            if ea & 0o37760:
-                M[ea] = M[0]
-            else:
-                write_low(ea, M[0])
-            return 4
-        return h
-
-    def mk_STX_xc(w, addr):
-        def h():
-            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
-            if ea & 0o37760:
-                M[ea] = M[0]
-            else:
-                write_low(ea, M[0])
-            return 4
-        return h
-
-    def mk_STX_iz(w, addr):
-        def h():
-            ea = M[addr]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea &= pmask
-                n = INDIRECT
-            if ea & 0o37760:
-                M[ea] = M[0]
-            else:
-                write_low(ea, M[0])
-            return 4 + n
-        return h
-
-    def mk_STX_ic(w, addr):
-        def h():
-            ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
-                ea, n = EA(w)
-            else:
-                ea &= pmask
-                n = INDIRECT
-            if ea & 0o37760:
-                M[ea] = M[0]
-            else:
-                write_low(ea, M[0])
-            return 4 + n
-        return h
-
-    def mk_STX_g(w, addr):
-        def h():
-            ea, n = EA(w)
-            if ea & 0o37760:
-                M[ea] = M[0]
-            else:
-                write_low(ea, M[0])
-            return 4 + n
         return h
 
     def mk_MPY_z(w, addr):
@@ -1669,6 +1589,86 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 2 + n + extra
         return h
 
+    def mk_STX_z(w, addr):
+        def h():
+            ea = addr
+            if ea & 0o37760:
+                M[ea] = M[0]
+            else:
+                write_low(ea, M[0])
+            return 4
+        return h
+
+    def mk_STX_c(w, addr):
+        def h():
+            ea = ((P - 1) & 0o77000) | addr
+            if ea & 0o37760:
+                M[ea] = M[0]
+            else:
+                write_low(ea, M[0])
+            return 4
+        return h
+
+    def mk_STX_xz(w, addr):
+        def h():
+            ea = (addr + M[0]) & xmask
+            if ea & 0o37760:
+                M[ea] = M[0]
+            else:
+                write_low(ea, M[0])
+            return 4
+        return h
+
+    def mk_STX_xc(w, addr):
+        def h():
+            ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
+            if ea & 0o37760:
+                M[ea] = M[0]
+            else:
+                write_low(ea, M[0])
+            return 4
+        return h
+
+    def mk_STX_iz(w, addr):
+        def h():
+            ea = M[addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            if ea & 0o37760:
+                M[ea] = M[0]
+            else:
+                write_low(ea, M[0])
+            return 4 + n
+        return h
+
+    def mk_STX_ic(w, addr):
+        def h():
+            ea = M[((P - 1) & 0o77000) | addr]
+            if ea & 0xC000:
+                ea, n = EA(w)
+            else:
+                ea &= pmask
+                n = INDIRECT
+            if ea & 0o37760:
+                M[ea] = M[0]
+            else:
+                write_low(ea, M[0])
+            return 4 + n
+        return h
+
+    def mk_STX_g(w, addr):
+        def h():
+            ea, n = EA(w)
+            if ea & 0o37760:
+                M[ea] = M[0]
+            else:
+                write_low(ea, M[0])
+            return 4 + n
+        return h
+
     def mk_LDX_z(w, addr):
         def h():
             ea = addr
@@ -1834,13 +1834,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("JST", "iz"): mk_JST_iz,
         ("JST", "ic"): mk_JST_ic,
         ("JST", "g"): mk_JST_g,
-        ("CAS", "z"): mk_CAS_z,
-        ("CAS", "c"): mk_CAS_c,
-        ("CAS", "xz"): mk_CAS_xz,
-        ("CAS", "xc"): mk_CAS_xc,
-        ("CAS", "iz"): mk_CAS_iz,
-        ("CAS", "ic"): mk_CAS_ic,
-        ("CAS", "g"): mk_CAS_g,
         ("IRS", "z"): mk_IRS_z,
         ("IRS", "c"): mk_IRS_c,
         ("IRS", "xz"): mk_IRS_xz,
@@ -1848,6 +1841,13 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("IRS", "iz"): mk_IRS_iz,
         ("IRS", "ic"): mk_IRS_ic,
         ("IRS", "g"): mk_IRS_g,
+        ("CAS", "z"): mk_CAS_z,
+        ("CAS", "c"): mk_CAS_c,
+        ("CAS", "xz"): mk_CAS_xz,
+        ("CAS", "xc"): mk_CAS_xc,
+        ("CAS", "iz"): mk_CAS_iz,
+        ("CAS", "ic"): mk_CAS_ic,
+        ("CAS", "g"): mk_CAS_g,
         ("IMA", "z"): mk_IMA_z,
         ("IMA", "c"): mk_IMA_c,
         ("IMA", "xz"): mk_IMA_xz,
@@ -1855,13 +1855,6 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("IMA", "iz"): mk_IMA_iz,
         ("IMA", "ic"): mk_IMA_ic,
         ("IMA", "g"): mk_IMA_g,
-        ("STX", "z"): mk_STX_z,
-        ("STX", "c"): mk_STX_c,
-        ("STX", "xz"): mk_STX_xz,
-        ("STX", "xc"): mk_STX_xc,
-        ("STX", "iz"): mk_STX_iz,
-        ("STX", "ic"): mk_STX_ic,
-        ("STX", "g"): mk_STX_g,
         ("MPY", "z"): mk_MPY_z,
         ("MPY", "c"): mk_MPY_c,
         ("MPY", "xz"): mk_MPY_xz,
@@ -1876,6 +1869,13 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("DIV", "iz"): mk_DIV_iz,
         ("DIV", "ic"): mk_DIV_ic,
         ("DIV", "g"): mk_DIV_g,
+        ("STX", "z"): mk_STX_z,
+        ("STX", "c"): mk_STX_c,
+        ("STX", "xz"): mk_STX_xz,
+        ("STX", "xc"): mk_STX_xc,
+        ("STX", "iz"): mk_STX_iz,
+        ("STX", "ic"): mk_STX_ic,
+        ("STX", "g"): mk_STX_g,
         ("LDX", "z"): mk_LDX_z,
         ("LDX", "c"): mk_LDX_c,
         ("LDX", "xz"): mk_LDX_xz,

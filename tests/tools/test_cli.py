@@ -102,13 +102,11 @@ def test_boot_monitor_labels_clear_asks_and_restart(tmp_path):
         monitor("n")                                   # not cleared: the program goes on
         monitor("cont", until="cont\n")
         time.sleep(0.5)                                # the terminal back in raw mode
-        os.write(master, b"T")                         # echoing it calls OUT1
+        os.write(master, b"T 5\r")                     # typing the answer calls OUT1
         assert "breakpoint" in _read_until(master, "MON> ")
         monitor("unbreak OUT1+1")
         monitor(f"trace {tmp_path / 'trace.txt'}")
-        monitor("cont", until="cont\n")
-        time.sleep(0.5)
-        os.write(master, b" 5\r")
+        os.write(master, b"cont\n")
         assert "X 0.00  Y 0.00  Z 0.00\n> " in _read_until(master, "Z 0.00\n> ")
         os.write(master, b"\x05")
         _read_until(master, "MON> ")
