@@ -1,4 +1,5 @@
 """The ddp116 command itself: usage, version, help texts, staying on the keyboard."""
+import contextlib
 import os
 import pty
 import select
@@ -58,16 +59,16 @@ def _read_until(fd, text, timeout=60.0):
     return got.decode().replace("\r", "")
 
 
-def test_stay_on_the_keyboard_after_the_keys():
-    """boot --keys ... --stay on a terminal: the scripted line, then the user's keys."""
+@contextlib.contextmanager
+def on_a_terminal(*args):
+    """ddp116 ARGS on a pseudo-terminal; yields its master side.  The session must end
+    with Ctrl-E and q, exit status 0."""
     master, slave = pty.openpty()
-    proc = subprocess.Popen(DDP116 + ["boot", "--speed", "max", "--keys", "T 5", "--stay"],
-                            stdin=slave, stdout=slave, stderr=slave, cwd=ROOT)
+    proc = subprocess.Popen(DDP116 + list(args), stdin=slave, stdout=slave, stderr=slave,
+                            cwd=ROOT)
     os.close(slave)
     try:
-        assert "X 0.00  Y 0.00  Z 0.00\n> " in _read_until(master, "Z 0.00\n> ")
-        os.write(master, b"T 6\r")
-        assert "HX " in _read_until(master, "R 0.00\n> ")
+        yield master
         os.write(master, b"\x05")                   # Ctrl-E: the console monitor
         _read_until(master, "MON> ")
         os.write(master, b"q\n")
@@ -78,23 +79,26 @@ def test_stay_on_the_keyboard_after_the_keys():
         os.close(master)
 
 
+def test_stay_on_the_keyboard_after_the_keys():
+    """boot --keys ... --stay on a terminal: the scripted line, then the user's keys."""
+    with on_a_terminal("boot", "--speed", "max", "--keys", "T 5", "--stay") as master:
+        assert "X 0.00  Y 0.00  Z 0.00\n> " in _read_until(master, "Z 0.00\n> ")
+        os.write(master, b"T 6\r")
+        assert "HX " in _read_until(master, "R 0.00\n> ")
+
+
 def test_boot_monitor_labels_clear_asks_and_restart(tmp_path):
     """Ctrl-E in boot: labels where addresses go, clear asks first, restart runs again."""
-    master, slave = pty.openpty()
-    proc = subprocess.Popen(DDP116 + ["boot", "--speed", "max"], stdin=slave, stdout=slave,
-                            stderr=slave, cwd=ROOT)
-    os.close(slave)
-
     def monitor(line, until="MON> "):
         os.write(master, line.encode() + b"\n")
         return _read_until(master, until)
-    try:
+    with on_a_terminal("boot", "--speed", "max") as master:
         _read_until(master, "EXEC\n> ")
         os.write(master, b"\x05")
         _read_until(master, "MON> ")
-        assert "'001000  ' " not in monitor("e -m TTYX")
-        text = monitor("e -m TTYX-TTYX+1")
+        text = monitor("e -m TTYX-TTYX+1")          # a label, and LABEL+n
         assert text.splitlines()[1].startswith("'001000  ") and " TTYX " in text
+        assert len(text.splitlines()) == 4            # the command, two words, the prompt
         # OUT1 is its return-address word (JST): its first instruction is OUT1+1
         assert monitor("break OUT1+1").endswith("MON> ")
         assert "(OUT1+1)" in monitor("breaks")
@@ -115,11 +119,3 @@ def test_boot_monitor_labels_clear_asks_and_restart(tmp_path):
         assert any(line.endswith("  OUT1+1") for line in trace)      # labels in the trace
         os.write(master, b"restart\n")
         assert "MANIPULATOR TTY EXEC\n> " in _read_until(master, "EXEC\n> ")
-        os.write(master, b"\x05")
-        _read_until(master, "MON> ")
-        os.write(master, b"q\n")
-        assert proc.wait(timeout=60) == 0
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-        os.close(master)
