@@ -1,4 +1,7 @@
-"""ddp116 monitor: build a machine and drive it from a script or the keyboard."""
+"""ddp116 monitor: build a machine and drive it from a script or the keyboard.
+
+At the MON> prompt, q (or exit) quits; while a program runs on the terminal, Ctrl-E
+stops it and comes back to the prompt, cont goes on."""
 from __future__ import annotations
 
 import argparse

@@ -208,7 +208,6 @@ class Session:
                 if self.mon.quit:
                     return False
 
-
     def restart(self) -> None:
         """The program as loaded (the memory it was booted with: a program that keeps
         state in memory, such as the teletype mode, must not resume a stale one),

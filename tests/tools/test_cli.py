@@ -37,12 +37,16 @@ def test_help_texts_have_no_raw_backticks(name, capsys):
     assert "`" not in text and text.startswith(f"usage: ddp116 {name}")
 
 
-def test_boot_help_says_how_to_reach_the_monitor_and_quit(capsys):
+def test_help_says_how_to_reach_the_monitor_and_quit(capsys):
     with pytest.raises(SystemExit):
         main(["boot", "--help"])
     text = " ".join(capsys.readouterr().out.split())
     assert "Ctrl-E leaves the teletype for the console monitor" in text
     assert "cont returns to the teletype, q quits" in text
+    with pytest.raises(SystemExit):
+        main(["monitor", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "q (or exit) quits" in text and "Ctrl-E stops it" in text
 
 
 def _read_until(fd, text, timeout=60.0):
