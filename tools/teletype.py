@@ -122,7 +122,7 @@ class Session:
             if limit is not None:
                 end = min(end, limit)
             trace = tracer
-            if trace is None and self.mon.trace_file is not None:
+            if trace is None and self.mon is not None and self.mon.trace_file is not None:
                 trace = self.mon.tracer()        # 'trace FILE' typed in the monitor
             reason = cpu.run(end, breakpoints=breakpoints, tracer=trace)
             if reason not in ("limit", ""):

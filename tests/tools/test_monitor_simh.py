@@ -53,4 +53,5 @@ def test_a_key_typed_before_is_read(tmp_path, capsys):
     # case), the program halts
     out = run_script(tmp_path, capsys, "d 1000 030004\nd 1001 131004\nd 1002 003001\n"
                      "d 1003 0\ntype x\ng'1000\ne a\n")
-    assert out.splitlines() == ["A: 0x00d8 '000330 0.000.000.011.011.000"]   # X, upper case
+    # the teletype prints the key itself (local copy), then e a shows what was read
+    assert out.splitlines() == ["X", "A: 0x00d8 '000330 0.000.000.011.011.000"]
