@@ -402,8 +402,9 @@ def test_two_runs_cannot_write_one_transcript(tmp_path):
     finally:
         first.send_signal(signal.SIGTERM)
         first.wait(60)
-    assert tr.read_text().startswith("\nMANIPULATOR TTY EXEC\n")
-    assert os.path.getsize(tr) > 0
+    # the first run's transcript is what it printed until SIGTERM, not emptied by the second
+    text, banner = tr.read_text(), "\nMANIPULATOR TTY EXEC\n> "
+    assert text and (banner.startswith(text) or text.startswith(banner))
 
 
 @pytest.mark.slow
