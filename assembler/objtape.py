@@ -11,6 +11,7 @@ from __future__ import annotations
 SOH, ETX, DC3, DEL = 0o201, 0o203, 0o223, 0o377
 LEADER = 150
 MAX_ITEMS = 36             # data items per block (58 words in all)
+MAX_NAMES = 18             # names per name block (54 words, as MAX_ITEMS items)
 
 # type-0 subtypes
 NAMES, DATA, SYMNUM, END, RELMODE, ABSMODE = 0o00, 0o04, 0o10, 0o14, 0o24, 0o30
@@ -95,9 +96,12 @@ class ObjectWriter:
 
     # -- block emission -------------------------------------------------
     def _emit_names(self) -> None:
-        if self._pending_names:
-            names, self._pending_names = self._pending_names, []
-            self.blocks.append(block_words(NAMES, [w for n in names for w in name_words(n)]))
+        """At most MAX_NAMES names a block, as a data block's 54 words (the
+        original splits 19 SUBRs into 18 + 1: dap_src/manip/manio.dap)."""
+        names, self._pending_names = self._pending_names, []
+        for i in range(0, len(names), MAX_NAMES):
+            self.blocks.append(block_words(NAMES, [w for n in names[i:i + MAX_NAMES]
+                                                   for w in name_words(n)]))
 
     def _emit(self, subtype: int, body: list[int]) -> None:
         self._emit_names()

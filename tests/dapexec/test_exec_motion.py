@@ -91,6 +91,59 @@ def test_V_moves_the_hand_along_the_hand_vector_in_a_straight_line(exe):
     assert "V  DIST: 7.5" in exe.printed     # typed at once: the blank printed before DIST:
 
 
+def test_V_goes_as_fast_as_the_slowest_axis_allows(exe):
+    """Section 3.3.3: "only the maximum speed of the motors limits the rate".  V 12
+    with W 45, R 30: from the RETURN to the prompt within 1.1 x the slowest axis's
+    Table 2-1 time (16/17 of its rate and RATE's arithmetic) + 0.8 s (the keys, the
+    arm read, the final approach), and within 0.27 in of the straight line."""
+    exe.script(["M A W 45 R 30 T"])
+    st0 = exe.state()
+    h0 = hand(st0)
+    w, r = np.radians(st0["units"]["WP"]), np.radians(st0["units"]["SR"])
+    d = np.array([np.sin(w) * np.cos(r), np.sin(w) * np.sin(r), -np.cos(w)])
+    t_axis = max(abs(12 * d[i]) / C.AXIS_BY_NAME[a].rate for i, a in enumerate("XYZ"))
+    exe.script(["V"])
+    t0 = exe.seconds
+    exe.keys("12\r")
+    path = []
+    exe.run_for(0.5)
+    while not waiting(exe):
+        exe.run_for(0.05)
+        path.append(hand(exe.state()))
+    took = exe.seconds - t0
+    assert 5.25 < t_axis < 5.35                     # the issue measured 5.28 s
+    assert took < 1.1 * t_axis + 0.8, took           # 7.5 s before (0.9 of a segment)
+    move = hand(exe.state()) - h0
+    assert np.dot(move, d) == pytest.approx(12, abs=0.25)
+    off = [np.linalg.norm((p - h0) - np.dot(p - h0, d) * d) for p in path]
+    assert max(off) <= 0.27
+
+
+def test_targets_beyond_the_travel_are_limited_and_told(exe):
+    """M A S 120 Z 30 T: SP and Z go to their limits, and a line says so."""
+    out = exe.script(["M A S 120 Z 30 T"])
+    assert out == "M A S 120 Z 30 T\nLIMIT SP 109.86\nLIMIT Z 23.96\n> "
+    u = units(exe.state())
+    assert abs(u[0] - 109.86) <= 1.5 * COUNT[0] and abs(u[6] - 23.96) <= 1.5 * COUNT[6]
+    out = exe.script(["T 3"])                        # FMV holds the values used
+    assert "SP 109.86" in out and "Z 23.96" in out
+    out = exe.script(["V", "60"])                     # Z down to its lower limit
+    assert out.endswith("60\nLIMIT Z -23.96\n> ")
+    assert abs(units(exe.state())[6] + 23.96) <= 1.5 * COUNT[6]
+    assert exe.gpi.reports == [] and not exe.state()["breaker_tripped"]
+
+
+def test_O_refuses_a_word_beyond_the_travel(exe):
+    """O's words are buffer counts: one outside the axis's travel (LOLM..HILM)
+    gets a slash and the axis is asked again, like one over '1777."""
+    over = C.AXIS_BY_NAME["Z"].hi_limit + 1
+    out = exe.script(["O", "1000", "1000", "1000", "1000", "1000", "1000",
+                      f"{over:o}", "1000"])
+    assert f" Z: {over:o}\n/\n Z: 1000\n> " in out
+    exe.run_for(0.5)
+    assert exe.gpi.logic.buffers[6] == 0o1000
+
+
 def test_V_from_rest_goes_straight_down(exe):
     out = exe.script(["V", "7.5"])                # as section 3.2.1: V, DIST:, 7.5
     assert "V DIST: \n7.5\n> " in out       # the RETURN after V is skipped

@@ -146,3 +146,27 @@ def test_setmax_is_the_largest_table_2_1_transit_time():
         # the pivots' inverse rate is exact (40 s/rev); only truncation to 1/128 s
         assert exact - 1 / 128 - 1e-9 <= t <= exact + 1e-9, (t, exact)
         assert r.cycles < 400
+
+
+def test_flim_limits_targets_beyond_the_travel_and_says_so():
+    """FLIM sets each FMV axis FBUF would clip to the A.1 value of its limit count
+    (so FBUF then clips nothing and gives that count) and types a line per axis;
+    targets inside the travel are left alone, silently."""
+    s = ArmSession()
+    inside = random_fmv(np.random.default_rng(5))
+    s.put("FMV", inside)
+    r = s.call("FLIM")
+    assert r.a == 0 and r.printed == "" and s.get("FMV", 7) == [w & 0xFFFF for w in inside]
+    far = list(inside)
+    far[0] = C.degrees_to_word(120.0)                  # SP beyond its travel
+    far[6] = C.inches_to_word(-30.0)                   # Z below
+    s.put("FMV", far)
+    r = s.call("FLIM", limit_s=10)
+    assert r.a == 2
+    assert r.printed == "LIMIT SP 109.86\r\nLIMIT Z -23.96\r\n"
+    got = s.get_signed("FMV", 7)
+    sp, z = C.AXIS_TABLE[0], C.AXIS_TABLE[6]
+    assert got[0] == K.mpb_to_imv(sp.hi_limit, 0) and got[6] == K.mpb_to_imv(z.lo_limit, 6)
+    assert got[1:6] == [((w + 0x8000) & 0xFFFF) - 0x8000 for w in far[1:6]]
+    assert s.call("FBUF").a == 0                        # nothing left to clip
+    assert s.get("OBUF", 7)[0] == sp.hi_limit and s.get("OBUF", 7)[6] == z.lo_limit
