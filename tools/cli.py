@@ -38,6 +38,11 @@ def _profile(argv):
     return main(argv)
 
 
+def _tape(argv):
+    from tools.tape_cmd import main
+    return main(argv)
+
+
 def _bench(argv):
     from tools.bench import main
     return main(argv)
@@ -50,6 +55,7 @@ SUBCOMMANDS = {
     "link": (_link, "link object tapes into a self-loading tape or image, with a load map"),
     "plot": (_plot, "draw a --trajectory CSV: side and top views of the arm's path"),
     "profile": (_profile, "machine time and cycles per DAP subroutine for a run"),
+    "tape": (_tape, "make, list and edit task tapes for the AUTO Exec (docs/tape.md)"),
     "bench": (_bench, "measure the emulator's speed"),
 }
 
