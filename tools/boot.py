@@ -33,8 +33,8 @@ ROOT = Path(__file__).resolve().parents[1]
 #: teletype demo stays available as dap_src/demo/hello.dap.  Package data of dap_src,
 #: so that an installed ddp116 finds it.
 DEFAULT_PROGRAM = [source(p) for p in (
-    "exec/ttyx.dap", "cmds/modes.dap", "cmds/grip.dap", "cmds/type.dap", "cmds/move.dap",
-    "cmds/hvar.dap",
+    "exec/ttyx.dap", "exec/autox.dap", "cmds/modes.dap", "cmds/grip.dap", "cmds/type.dap",
+    "cmds/move.dap", "cmds/hvar.dap", "cmds/punch.dap", "cmds/iref.dap",
     "manip/manio.dap", "manip/hand.dap", "manip/obst.dap", "lib/arith.dap",
     "lib/tty.dap", "tables/install.dap", "tables/grid.dap")]
 

@@ -1,4 +1,4 @@
-"""``ddp116 tape``: make, list and edit task tapes for the AUTO Exec (docs/tape.md).
+"""ddp116 tape: make, list and edit task tapes for the AUTO Exec (docs/tape.md).
 
     ddp116 tape make TASK.txt -o TASK.ptp    one block a line: hand X 10 Y -3 ...
     ddp116 tape list TASK.ptp                every block, in the form make reads

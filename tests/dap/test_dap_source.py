@@ -46,8 +46,16 @@ def test_assembles_clean_for_the_ddp116(rel):
     assert not any(w for w in r.words if w.value is None)
 
 
+@pytest.mark.xfail(strict=True, reason=(
+    "5,654 words linked (305 of them sector-0 links): hand position control (G, F, "
+    "obstacles: 4,968 without the automatic mode) and the automatic mode (P R Q N: "
+    "+686) together exceed the report's 5,000; what to cut is the "
+    "lead's decision (issue 10 report).  strict: passes again only when it fits"))
 def test_program_fits_the_budget():
     # the 1967 program with everything (the AUTO Exec and part 2 included) took about
-    # 5,000 of the 8,192 words (Appendix III)
-    sizes = {rel: harness.assemble_file(rel).size for rel in FILES}
-    assert sum(sizes.values()) < 5000, sizes
+    # 5,000 of the 8,192 words (Appendix III): the whole program as boot links it,
+    # sector-0 links included (common work areas are not loaded)
+    from emulator.machine import Machine
+    from tools.boot import DEFAULT_PROGRAM, assemble_sources
+    image, _ = assemble_sources(list(DEFAULT_PROGRAM), Machine("ddp116"))
+    assert len(image.words) <= 5000

@@ -17,7 +17,9 @@ from pathlib import Path
 
 sys.path.insert(0, os.path.dirname(__file__))
 
+from emulator.devices.tape import TapeImage  # noqa: E402
 from execrun import ExecRun  # noqa: E402
+from tools import tasktape as tt  # noqa: E402
 from tests.goldens import GoldenFile  # noqa: E402
 
 GOLDEN = Path(__file__).with_name("golden_cycles.json")
@@ -28,7 +30,7 @@ CASES: dict[str, list[str]] = {
     "T 5": ["T 5"],
     "T 0": ["T 0"],
     "T 6": ["T 6"],
-    "unknown Q": ["Q"],
+    "unknown U": ["U"],
     "A then B": ["A", "B"],
     "M A X 10.5 T": ["M A X 10.5 T"],
     "M I S 20 W -30 T": ["M I S 20 W -30 T"],
@@ -40,6 +42,19 @@ CASES: dict[str, list[str]] = {
     "F A, F T, F R": ["F A T1", "30", "50", "-15", "15", "-48", "F T", "F R XX", "F R T1"],
     "G": ["G", "20", "0", "-50", "90", "0"],
     "G out of reach": ["G", "150", "0", "0", "0", "0"],
+    "P M": ["P M"],
+    "P L, P V 7.5": ["P L 8 2 -3 10 30 15 -10", "P V 7.5"],
+    "R manip, grip, wait, tty": ["R"],
+    "R, Q after the end of tape": ["R", "Q"],
+    "N R x4, N T, N P": ["N R 10 5 -40 0", "N R 18 5 -40 1", "N R 10 13 -40 2",
+                         "N R 10 5 -32 3", "N T", "N P"],
+}
+
+#: name -> the task (tools/tasktape.py) in the reader for that case
+TAPES: dict[str, str] = {
+    "R manip, grip, wait, tty": "manip X 2 Y -1 Z 0 W 0 R 0 S 10 E 0\ngrip T 3 0.25\n"
+                                "wait 0.5\ntty\n",
+    "R, Q after the end of tape": "wait 0.25\n",
 }
 
 
@@ -63,6 +78,8 @@ def run_to_wait(r: ExecRun, limit_s: float = 300.0) -> None:
 
 def measure(name: str) -> int:
     r = ExecRun(boot_s=None)
+    if name in TAPES:
+        r.m.ptr.mount(TapeImage(tt.tape_bytes(tt.parse_task(TAPES[name])), name))
     run_to_wait(r)
     start = r.m.cpu.cycles if CASES[name] else 0
     for line in CASES[name]:

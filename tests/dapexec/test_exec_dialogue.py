@@ -29,8 +29,8 @@ def test_banner_and_prompt(exe):
 
 
 def test_unknown_command_answers_and_prompts_again(exe):
-    out = exe.script(["Q", "5 X", "T 5"])
-    assert "> Q\n? NO SUCH COMMAND\n> 5 X\n? NO SUCH COMMAND\n> T 5\n" in "> " + out
+    out = exe.script(["U", "5 X", "T 5"])
+    assert "> U\n? NO SUCH COMMAND\n> 5 X\n? NO SUCH COMMAND\n> T 5\n" in "> " + out
     assert "SP 0.00" in out                          # the Exec still works
 
 

@@ -14,7 +14,7 @@ HAND_KEYS = ["F A T1\r", "60\r", "80\r", "-20\r", "20\r", "-70\r", "F T\r", "G\r
              "0\r", "0\r", "0\r", "F R T2\r", "F I\r"]
 # each item typed when the program waits for input (after a prompt such as DIST:)
 KEYS = ["T 5\r", "V", "7.5\r", "T 5\r", "M A X 10.5 Y -3 T\r", "T 6\r", "M I X 1O",
-        "10.5 T\r", "I 1\r", "L", " 2.5\r", "T 6\r", "Q\r", "V", " 12\r"]
+        "10.5 T\r", "I 1\r", "L", " 2.5\r", "T 6\r", "U\r", "V", " 12\r"]
 
 
 def readme_example():
