@@ -330,10 +330,18 @@ def test_the_longest_object_that_fits_is_taken(tmp_path, capsys):
     assert "HZ -127.00" in tr.read_text()
 
 
+def sigint_default():
+    """A child started from a shell without job control (a background job, some CI
+    runners) inherits SIGINT ignored, and Python then installs no Ctrl-C handler:
+    give the child the default disposition a user's terminal session has."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def run_stopped(argv, sig, started):
     """ddp116 ARGV in a subprocess, sent ``sig`` once ``started()`` is true."""
     p = subprocess.Popen([sys.executable, "-m", "tools.cli", *map(str, argv)], cwd=ROOT,
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         preexec_fn=sigint_default)
     try:
         for _ in range(1200):
             if started() or p.poll() is not None:
@@ -430,7 +438,8 @@ def test_ctrl_c_on_the_terminal_ends_boot_cleanly(tmp_path):
     p = subprocess.Popen([sys.executable, "-m", "tools.cli", "boot", str(DEMO), "--no-arm",
                           "--speed", "max"], cwd=ROOT, stdin=slave, stdout=slave,
                          stderr=slave, start_new_session=True,
-                         preexec_fn=lambda: fcntl.ioctl(0, termios.TIOCSCTTY, 0))
+                         preexec_fn=lambda: (sigint_default(),
+                                             fcntl.ioctl(0, termios.TIOCSCTTY, 0)))
     out = b""
 
     def read(until, seconds=60):
