@@ -1,11 +1,11 @@
 """The DAP-16 Mod 2 machine-instruction table: the shared Series 16 table
-(series16/opcodes.py, also the emulator's decoder and the disassembler), plus what only
+(emulator/opcodes.py, also the emulator's decoder and the disassembler), plus what only
 the assembler needs.  An instruction outside the selected machine is still assembled,
 but flagged O -- exactly as DAP does.
 """
 from __future__ import annotations
 
-from series16.opcodes import (ALL, DDP116, DDP416, DDP516, GENERIC, H316, IO, MACHINES,  # noqa: F401
+from emulator.opcodes import (ALL, DDP116, DDP416, DDP516, GENERIC, H316, IO, MACHINES,  # noqa: F401
                               MR, NEW, NO416, OPCODES, SHIFT, SKIP, Opcode)
 
 CONFIG_PSEUDO = {"CF1": DDP116, "CF3": H316, "CF4": DDP416, "CF5": DDP516}

@@ -1,6 +1,6 @@
 """The disassembler: a memory word as the DAP-16 statement that assembles to it.
 
-Names come from the one Series 16 opcode table (series16/opcodes.py) that the assembler
+Names come from the one Series 16 opcode table (emulator/opcodes.py) that the assembler
 assembles with and the CPU decodes with, looked up the same way (exact word first, then
 for the operate group with the don't-care bit 7 flipped).  With the word's address the
 memory-reference target is absolute (the sector bit resolved), so the text assembles
@@ -8,7 +8,7 @@ back to the same word at that address; a word no mnemonic makes is ``OCT``.
 """
 from __future__ import annotations
 
-from series16 import opcodes as OPS
+from emulator import opcodes as OPS
 
 MR_FIELD_IO = 0o14
 MR_FIELD_X = 0o15

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from series16 import opcodes as OPS
+from emulator import opcodes as OPS
 
 FETCH = 2          # half-cycles for the instruction fetch
 INDIRECT = 2       # half-cycles per indirect level
@@ -22,7 +22,7 @@ SHIFT_EXTRA = 0    # shifts: the fetch cycle ...
 SHIFT_PER_PLACE = 1  # ... and half a cycle per place
 NRM_PER_PLACE = 1  # NRM: half a cycle per normalising shift
 
-# Mnemonics and words come from the one Series 16 opcode table (series16/opcodes.py),
+# Mnemonics and words come from the one Series 16 opcode table (emulator/opcodes.py),
 # which the assembler and the disassembler use too; the costs are here.
 
 # --- memory-reference instructions: extra half-cycles by mnemonic ---------------------

@@ -7,7 +7,7 @@ from assembler.assemble import assemble
 from emulator import isa
 from emulator.disasm import instruction
 from emulator.machine import Machine
-from series16 import opcodes as OPS
+from emulator import opcodes as OPS
 
 ORIGIN = 0o1000
 OPERANDS = {OPS.MR: ["'1234", "*'1234", "'1234,1", "'55"], OPS.SHIFT: ["5"],
