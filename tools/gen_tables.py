@@ -87,6 +87,15 @@ def _card(label, op, operand, comment=""):
     return C._card(label, op, operand, comment)
 
 
+def _deck(cards: list[str]) -> str:
+    """The cards with END, checked as DAP-16 reads them (72 columns, upper case)."""
+    text = "\n".join(cards + [_card("", "END", "")]) + "\n"
+    for line in text.split("\n")[:-1]:
+        if len(line) > 72 or line != line.upper():
+            raise ValueError(f"bad card: {line!r}")
+    return text
+
+
 def generate() -> str:
     body = C.dap_table_source().rstrip("\n").split("\n")
     out_body = []
@@ -132,12 +141,7 @@ def generate() -> str:
                            f"{C.from_word(w, C.LINEAR):g} IN"))
     cards.append("* OMANIP SPACING (THE 15 A BREAKER)")
     cards.append(_card("OMSP", "DEC", str(-spacing_ms()), f"{spacing_ms()} MSEC"))
-    cards.append(_card("", "END", ""))
-    text = "\n".join(cards) + "\n"
-    for line in text.split("\n")[:-1]:
-        if len(line) > 72 or line != line.upper():
-            raise ValueError(f"bad card: {line!r}")
-    return text
+    return _deck(cards)
 
 
 GRID_TITLES = (
@@ -209,12 +213,7 @@ def generate_grid() -> str:
     cards.append(_card("GNSP", "DEC", str(H.N_SP), "SP ANGLES"))
     cards.append(_card("GNEP", "DEC", str(H.N_EP), "EP ANGLES"))
     dec("OBSM", C.inches_to_word(C.OBSTACLE_MARGIN), C.LINEAR, "IN")
-    cards.append(_card("", "END", ""))
-    text = "\n".join(cards) + "\n"
-    for line in text.split("\n")[:-1]:
-        if len(line) > 72 or line != line.upper():
-            raise ValueError(f"bad card: {line!r}")
-    return text
+    return _deck(cards)
 
 
 def main(argv=None) -> int:

@@ -35,16 +35,21 @@ def _regular(path: Path) -> None:
         raise PlotError(f"cannot read {path}: not a regular file")
 
 
-def read_trajectory(path: Path) -> dict[str, np.ndarray]:
-    """Points (n, 3) of the shoulder, elbow, wrist and hand, and the times (n,)."""
+def _read_rows(path: Path, what: str) -> list[dict]:
+    """The rows of a CSV with a header line, or one PlotError saying what is wrong."""
     _regular(path)
     try:
         with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
+            return list(csv.DictReader(f))
     except OSError as e:
         raise PlotError(f"cannot read {path}: {e.strerror}") from None
     except (csv.Error, UnicodeDecodeError) as e:
-        raise PlotError(f"{path}: not a trajectory CSV ({e})") from None
+        raise PlotError(f"{path}: not {what} ({e})") from None
+
+
+def read_trajectory(path: Path) -> dict[str, np.ndarray]:
+    """Points (n, 3) of the shoulder, elbow, wrist and hand, and the times (n,)."""
+    rows = _read_rows(path, "a trajectory CSV")
     if not rows:
         raise PlotError(f"{path}: no rows (was anything recorded?)")
     missing = [c for c in ["t"] + AXIS_COLUMNS + HAND_COLUMNS if c not in rows[0]]
@@ -77,12 +82,7 @@ def parse_obstacle(text: str) -> tuple[float, ...]:
 
 def read_obstacles(path: Path) -> list[tuple[float, ...]]:
     """A CSV with the columns LX HX LY HY Z (a NAME column may come first)."""
-    _regular(path)
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-    except OSError as e:
-        raise PlotError(f"cannot read {path}: {e.strerror}") from None
+    rows = _read_rows(path, "an obstacle CSV")
     boxes = []
     for n, r in enumerate(rows, 2):
         try:
