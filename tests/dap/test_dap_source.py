@@ -47,7 +47,7 @@ def test_assembles_clean_for_the_ddp116(rel):
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "5,654 words linked (305 of them sector-0 links): hand position control (G, F, "
+    "5,657 words linked (308 of them sector-0 links): hand position control (G, F, "
     "obstacles: 4,968 without the automatic mode) and the automatic mode (P R Q N: "
     "+686) together exceed the report's 5,000; what to cut is the "
     "lead's decision (issue 10 report).  strict: passes again only when it fits"))

@@ -40,6 +40,7 @@ def test_dap_tables_are_the_python_description(exe):
     assert [mem[lab["FCNT"] + i] for i in range(9)] == [k.count for k in tt.KINDS]
     letters = "GHMLONRSIVWTX"
     assert [mem[lab["PLET"] + i] for i in range(13)] == [0o200 | ord(c) for c in letters]
+    assert mem[lab["PLDR"]] == -tt.LEADER & 0o177777       # PUNCH's leader
 
 
 @pytest.mark.slow
@@ -54,8 +55,10 @@ def test_every_P_subcommand_punches_its_block_in_the_tape_format(exe):
               "grip 1", "vector 7.5", "wait 2", "tty", "ignore"]
     assert [tt.format_block(b) for b in blocks] == expect
     assert all(b.checksum_ok and not b.deleted for b in blocks)
-    # byte for byte what the host tool makes (no leader from PUNCH)
-    assert data == b"".join(tt.block_bytes(tt.parse_line(x)) for x in expect)
+    # byte for byte what the host tool makes, its leader first (no trailer: the
+    # operator tears the tape off)
+    assert data == bytes(tt.LEADER) + b"".join(tt.block_bytes(tt.parse_line(x))
+                                               for x in expect)
 
 
 @pytest.mark.slow
@@ -153,6 +156,44 @@ def test_R_on_a_torn_or_foreign_tape(exe):
     exe.m.ptr.mount(TapeImage(b"\0\0HELLO", "text"))
     assert exe.script(["R"]).endswith("BAD BLOCK 3\n> ")     # numbers count on
     assert np.abs(units(exe.state())).max() <= COUNT.max()
+
+
+def test_the_end_of_a_tape_starts_the_block_count_again(exe):
+    mount(exe, "wait 0\n")
+    assert exe.script(["R"]).endswith("END OF TAPE\n> ")
+    data = tt.tape_bytes(tt.parse_task("wait 0\nvector 3\n"))
+    exe.m.ptr.mount(TapeImage(data[:20 + 8 + 4], "torn"))
+    assert exe.script(["R"]).endswith("BAD BLOCK 2\n> ")   # not 3: a new tape
+
+
+def read_into_block_1(exe, typed):
+    """Type R and run until the reader is inside block 1 (behind its leader)."""
+    mount(exe, "manip X 4 Y 0 Z 0 W 0 R 0 S 0 E 0\ntty\n")
+    exe.keys("R\r")
+    tape = exe.m.ptr.tape
+    while tape.pos < tt.LEADER + 6:
+        exe.run_for(0.002)
+    typed()
+    return tape
+
+
+@pytest.mark.parametrize("how", ["key", "sense switch 4"])
+def test_an_interrupt_while_a_block_is_read_waits_for_the_block_and_Q_runs_it(exe, how):
+    def interrupt():
+        if how == "key":
+            exe.keys(" ")
+        else:
+            exe.m.cpu.set_sense(4, True)
+    tape = read_into_block_1(exe, interrupt)
+    exe.run(2.0)
+    if how != "key":
+        exe.m.cpu.set_sense(4, False)
+        exe.run(2.0)
+    assert exe.printed.endswith("INTERRUPTED\r\n> ")
+    assert tape.pos == tt.LEADER + 20         # the whole block was read, no more
+    assert np.abs(units(exe.state())).max() <= COUNT.max()      # nothing moved
+    assert exe.script(["Q"]) == "Q\n> "       # block 1, then the TTY return
+    assert abs(units(exe.state())[4] - 4) <= 1.5 * COUNT[4]
 
 
 def test_sense_switch_3_stops_after_the_current_block(exe):
