@@ -158,6 +158,19 @@ def test_R_on_a_torn_or_foreign_tape(exe):
     assert np.abs(units(exe.state())).max() <= COUNT.max()
 
 
+def test_a_key_while_a_block_is_punched_waits_for_the_prompt(exe):
+    exe.keys("P V 3\r")
+    while len(exe.m.ptp.frames) < tt.LEADER + 3:          # inside the block
+        exe.run_for(0.002)
+    exe.keys(" ")
+    exe.run(3.0)
+    assert "INTERRUPTED" not in exe.printed
+    # the ASR printed the blank where the carriage was, before the prompt
+    assert exe.printed.endswith("DIST: 3\r\n > ")
+    assert punched(exe) == ["vector 3"]                    # the block is whole
+    assert exe.script(["T 5"]).startswith("T 5\n")        # the blank was read there
+
+
 def test_the_end_of_a_tape_starts_the_block_count_again(exe):
     mount(exe, "wait 0\n")
     assert exe.script(["R"]).endswith("END OF TAPE\n> ")
