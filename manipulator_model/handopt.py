@@ -253,7 +253,7 @@ def dap_grid_words() -> dict[str, list[int]]:
         "MSIN": [lin(g.M * math.sin(math.radians(a))) for a in GRID_EP],
         "MCOS": [lin(g.M * math.cos(math.radians(a))) for a in GRID_EP],
         "CTAB": [pack_constraint(e) - (0x10000 if pack_constraint(e) & 0x8000 else 0)
-                 for e in CONSTRAINTS],
+                 for e in CONSTRAINTS[:CTAB_ROWS * N_EP]],
         "SRLO": C.degrees_to_word(BOUNDS[6]),
         "SRHI": C.degrees_to_word(BOUNDS[7]),
     }
@@ -262,6 +262,20 @@ def dap_grid_words() -> dict[str, list[int]]:
         assert lo == -hi, "the program's boundary test assumes travel symmetric about 0"
         words[lab] = C.inches_to_word(hi)
     return words
+
+
+def mirrored(entry):
+    """The entry of (-SP, -EP): the arm's plane seen from the other side, so the
+    WP limits change sign and swap (None stays None)."""
+    return None if entry is None else (-entry[1], -entry[0])
+
+
+#: The DAP program loads the rows SP <= 0 only (GRID reads row i > CTAB_ROWS - 1 as
+#: row N_SP - 1 - i backwards, with -FWP): the table is symmetric about SP = EP = 0
+#: (the platform, the hoist, the relative angles and WP's travel are).
+CTAB_ROWS = N_SP - N_SP // 2
+assert all(CONSTRAINTS[-1 - k] == mirrored(e) for k, e in enumerate(CONSTRAINTS)), \
+    "the constraint table is not symmetric about SP = EP = 0: GRID cannot mirror it"
 
 
 #: Index of the first SP grid angle in GANG (the EP grid, which contains SP's).
