@@ -32,8 +32,9 @@ AXIS_INCREMENT_DELAY_US = 4.0
 # Tracking A/D count clock: 50 cps (constants.TRACK_CLOCK_HZ), one count per 20 ms ->
 # full scale (1023 counts) in about 20.5 s, the report's "up to 20 seconds" (2.7.2).
 TRACK_PERIOD_US = 1e6 / _C.TRACK_CLOCK_HZ
-# Periodic plant advance (keeps the plant's own time close to machine time even when
-# the program does not touch the GPI); None disables it (plant advanced lazily).
+# Periodic plant advance while the arm moves: the instants the null lines are
+# sampled for SKS 01 / OCP 06 (the plant integrates each interval between two events
+# in one step); None disables it (plant advanced lazily, lines read live).
 ADVANCE_PERIOD_US = 1_000.0
 
 

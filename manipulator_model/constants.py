@@ -461,31 +461,37 @@ MODE_CLOCK_HZ = 20.0
 
 
 class Breaker(NamedTuple):
-    """Explicit current model.  Per motor: running current ``run_amps * |d|`` (d the
-    SCR drive, -1..1) plus a turn-on surge: whenever |d| rises (or d reverses) by Δ
-    the motor's surge current jumps by ``surge_amps * Δ`` and then decays with time
-    constant ``surge_tau``.  The breaker trips, instantaneously, when the sum over
-    the seven motors exceeds ``trip_amps``.
+    """Explicit current model.  Per motor (d the SCR drive, -1..1): the armature
+    current a (a fraction of full) follows |d| with time constant ``current_tau``
+    (the armature's inductance; a reversal of d starts it from zero); it draws
+    ``run_amps * a`` running current, and every rise of a feeds a turn-on surge,
+    ``surge_amps`` per unit of rise, that decays with time constant ``surge_tau``.
+    The breaker trips when the sum over the seven motors exceeds ``trip_amps``.
+    A drive applied for a short time raises a, and so the surge, only by the part
+    of its way it had the time to go: 90 us of full drive is 9 % of a start.
 
-    Seven motors started together at full drive: 7 * (3.5 + 1) = 31.5 A -> trips.
-    One motor every 17 ms: at most 3.5 + 3.5*e^(-17/5)(1 + ...) + 7 * 1 = 10.6 A ->
-    holds (so does 5 ms spacing, 12.5 A).  Four started together with the rest idle:
-    4 * 4.5 = 18 A -> trips ("several"); three (13.5 A) do not.  The drive of a
-    starting servo rises over the first 2-3 ms (the filter), so the peaks observed
-    in the plant are about 10 % lower than these sums."""
+    Seven motors started together at full drive: each peaks at about 0.7 of
+    surge_amps plus its run current 2 ms later, about 31 A -> trips.  One motor
+    every 17 ms: about 10 A -> holds (so does 5 ms spacing, about 12.5 A).  Four
+    started together with the rest idle trip ("several"); three do not.  The drive
+    of a starting servo rises over its first 1-2 ms (the filter), so the peaks
+    observed in the plant are lower than these figures (docs/hardware.md)."""
 
     trip_amps: float
     run_amps: float
     surge_amps: float
     surge_tau: float
+    current_tau: float
     spacing: float  # the report's rule: one motor on/off each 17 ms
 
 
-BREAKER = Breaker(trip_amps=15.0, run_amps=1.0, surge_amps=3.5, surge_tau=0.005,
-                  spacing=0.017)
+BREAKER = Breaker(trip_amps=15.0, run_amps=1.0, surge_amps=5.0, surge_tau=0.005,
+                  current_tau=0.001, spacing=0.017)
 
-#: Fixed internal integration step of the plant, seconds.
-PLANT_DT = 0.001
+#: The longest interval the plant integrates as one step, seconds (the control
+#: logic samples the null lines every 1 ms while the arm moves, so in a machine
+#: every interval between two events is one step).
+PLANT_MAX_STEP = 0.001
 
 # ---------------------------------------------------------------------------------
 # GPI word layouts (Figure 2-8 is lost; reconstruction)

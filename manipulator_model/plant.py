@@ -1,25 +1,37 @@
 """The physical arm: seven servo loops, hand relays, operator's panel and breaker.
 
-``ServoPlant`` implements ``interface.ArmPlant``.  Everything is vectorised over the
-seven axes (buffer order SP EP WP SR X Y Z) and integrated on a fixed grid of
-``PLANT_DT`` (1 ms) in machine time; inputs that arrive at time t take effect from the
-first grid step after t (a zero-order hold), so the result depends only on the
-sequence of (input, time) pairs, never on how often ``advance_to`` is called, and
-never on the host clock.  While nothing moves the plant jumps over time at no cost.
+``ServoPlant`` implements ``interface.ArmPlant``.  The model is continuous in machine
+time: an input handed in at time t (buffer, mode, hand register, lever) acts from t
+exactly, and ``advance_to(t)`` integrates the whole interval since the last call in
+one step (an interval longer than ``max_step`` is cut into pieces of at most that;
+the control logic calls at least every 1 ms while the arm moves, so in a running
+machine every interval between two GPI events is one step).  The plant never reads
+the host clock; while nothing moves it jumps over time at no cost.
 
-Per axis, per step (all positions and errors in buffer counts):
+Per axis (all positions and errors in buffer counts):
 
     bridge      u  = D/A(buffer) - pot                       (10-bit D/A, ideal ladder)
-    filter      two cascaded first-order sections, -3 dB at 20 cps (exact ZOH update)
+    filter      two cascaded first-order sections, -3 dB at 20 cps
     null det.   above = f > +dz, below = f < -dz              (dz = NULL_DEAD_ZONE)
     amplifier   Computer Control: d = clip(f/prop_band - EMF*v/vmax, -1, 1),
                 d = 0 inside the dead band |f| < AMP_DEAD_BAND (stiction bias model);
                 Manual: d = panel lever (0 inside LEVER_DEAD_BAND)
     limits      d > 0 at the upper end or d < 0 at the lower end -> d = 0
-    breaker     I = sum(run*|d| + surge), surge += surge_amps*(rise of |d|), decays
-                with surge_tau; I > 15 A trips: all drives 0 until reset_breaker()
-    motor       v -> d*vmax with time constant MOTOR_TAU; pot += v dt (exact),
+    motor       v -> d*vmax with time constant MOTOR_TAU, pot = integral of v,
                 clamped to the travel (the limb stops at the switch)
+    breaker     the armature current a follows |d| with BREAKER.current_tau; each
+                rise of a feeds a turn-on surge that decays with surge_tau;
+                I = sum(run_amps*a + surge) > trip_amps trips: all drives 0 until
+                reset_breaker()
+
+One step of length h (docs/hardware.md, section 8): the drive is held over the step
+and everything else is the exact solution for that drive (filter, motor and pot in
+closed form: the bridge input is a constant plus a ramp plus the motor's decaying
+exponential); the drive held is d at the start of the step when the drive the
+solution gives at the end is the same (saturated, off, a lever), else the mean of
+the two (Heun's rule).  The breaker current within the step is a constant plus two
+decaying exponentials: its peak and the instant it crosses trip_amps are found
+exactly, and a trip ends the step there.
 
 The constants are in ``constants.py`` and their reasons in docs/hardware.md.
 """
@@ -37,6 +49,46 @@ from .kinematics import (HI_COUNTS, LO_COUNTS, RATE_COUNTS, counts_to_units,
 from .panel import Panel
 
 _EPS = 1e-9
+# A step whose drive would change by more than _DRIVE_JUMP within it (a motor
+# starting or stopping) is halved, down to _MIN_STEP seconds.
+_DRIVE_JUMP = 0.1
+_MIN_STEP = 50e-6
+
+
+class _StepCoefficients:
+    """The closed-form solution of the filter and motor of one axis over a step of
+    length h with the drive held, as coefficients shared by every axis (the filter
+    and motor time constants are the same for all seven).
+
+    With D = d*vmax held, w = v0 - D and u0 = buffer - pot at the start:
+        v(h)  = D + w*M,   pot(h) = pot0 + D*h + w*tm*(1 - M)
+        u(s)  = (u0 - tm*w) - D*s + tm*w*exp(-s/tm)      (the bridge input)
+        f1(h) = E*f1 + U0*c1 + U1*r1 + U2*e1
+        f2(h) = E*f2 + a*h*E*f1 + U0*c2 + U1*r2 + U2*e2
+    (a = 1/FILTER_TAU; c, r, e the sections' responses to a unit constant, a unit
+    ramp and exp(-s/tm) from rest); the breaker's exponentials over h too."""
+
+    __slots__ = ("E", "ahE", "c1", "r1", "e1", "c2", "r2", "e2", "M", "mw", "Ee", "Es",
+                 "h")
+
+    def __init__(self, h: float, br) -> None:
+        a = 1.0 / C.FILTER_TAU
+        tm = C.MOTOR_TAU
+        m = 1.0 / tm
+        E = math.exp(-a * h)
+        M = math.exp(-m * h)
+        q = a / (a - m)
+        self.h = h
+        self.E, self.ahE, self.M = E, a * h * E, M
+        self.c1 = 1.0 - E
+        self.r1 = h - (1.0 - E) / a
+        self.e1 = q * (M - E)
+        self.c2 = 1.0 - E - a * h * E
+        self.r2 = h - 2.0 / a + (2.0 / a + h) * E
+        self.e2 = q * q * (M - E) - q * a * h * E
+        self.mw = tm * (1.0 - M)
+        self.Ee = math.exp(-h / br.current_tau)
+        self.Es = math.exp(-h / br.surge_tau)
 
 
 class ServoPlant:
@@ -44,11 +96,11 @@ class ServoPlant:
 
     def __init__(self, panel: Panel | None = None,
                  initial_counts: Sequence[float] | None = None,
-                 dt: float = C.PLANT_DT, computer_control: bool = False,
+                 max_step: float = C.PLANT_MAX_STEP, computer_control: bool = False,
                  grip: float = C.GRIP_REST, rotation: float = C.ROTATION_REST,
                  hand_length: float | None = None) -> None:
         self.panel = panel if panel is not None else Panel()
-        self.dt = float(dt)
+        self.max_step = float(max_step)
         self.hand_length = C.GEOMETRY.N if hand_length is None else float(hand_length)
         pos = np.array(C.REST_COUNTS if initial_counts is None else initial_counts,
                        dtype=float)
@@ -64,9 +116,12 @@ class ServoPlant:
         u = [b - q for b, q in zip(self._buffer, self._pos)]
         self._f1 = list(u)
         self._f2 = list(u)
-        self._drive = [0.0] * C.N_AXES
+        self._drive = [0.0] * C.N_AXES     # the drive held over the last step
+        self._arm = [0.0] * C.N_AXES       # armature current, fraction of full
         self._surge = [0.0] * C.N_AXES
         self._current = 0.0
+        self.peak_current = 0.0            # the largest breaker current so far
+        self.peak_time: float | None = None
         self._computer = bool(computer_control)
         self._hand_bits = 0
         self.grip = float(grip)
@@ -76,7 +131,10 @@ class ServoPlant:
         self._tripped = False
         self.trip_time: float | None = None
         self.trip_count = 0
-        self._n = 0  # grid steps done: time = n * dt
+        self._t = 0.0                      # machine time of the state, seconds
+        # per axis: settled in Computer Control with no drive, so left out of the
+        # steps until its buffer, the mode or the breaker changes
+        self._idle = [False] * C.N_AXES
         self._t_last = 0.0
         self._quiet = False
         # called when an operator's input (lever, hand switch, breaker) may set a
@@ -94,37 +152,44 @@ class ServoPlant:
         self._hi_sw = [h - _EPS for h in self._hi]
         self._lo_sw = [lo + _EPS for lo in self._lo]
         self._stick = [C.STICTION_SPEED * v for v in self._vmax]
-        # exact discretisation factors
-        tau = C.FILTER_TAU
-        self._fa = math.exp(-self.dt / tau)
-        self._fb = (self.dt / tau) * self._fa
-        self._ma = math.exp(-self.dt / C.MOTOR_TAU)
-        self._mb = C.MOTOR_TAU * (1.0 - self._ma)  # integral of the decaying part
-        self._sa = math.exp(-self.dt / C.BREAKER.surge_tau)
+        self._coeffs: dict[float, _StepCoefficients] = {}
+        self._coeff_breaker = None
         # recorder
         self._rec_file = None
         self._rec_writer = None
-        self._rec_every = 0
+        self._rec_interval = 0.0
+        self._rec_next = math.inf    # machine time of the next row
         self._rec_last = None        # the last row written, less its time
 
     # ------------------------------------------------------------------ ArmPlant
     def advance_to(self, t: float) -> None:
-        """Integrate up to machine time t (the last grid point <= t)."""
+        """Integrate up to machine time t: the interval since the last call is one
+        step (cut into pieces of at most max_step; at a record time; at a trip)."""
         self._check_time(t)
-        target = int(math.floor(t / self.dt + 1e-6))
         wrote = False
-        while self._n < target:
+        while self._t < t:
             if self._quiet and self._still_quiet():
                 # Nothing can change until an input does: jump (the recorder keeps
                 # the state the arm came to rest in, once).
                 if self._rec_writer is not None:
                     wrote = self._write_row() or wrote
-                self._n = target
+                    self._rec_next = self._next_record_time(t)
+                self._t = t
                 break
-            self._step()
-            self._n += 1
-            if self._rec_writer is not None and self._n % self._rec_every == 0:
+            end = t if t < self._rec_next else self._rec_next
+            h = end - self._t
+            if h > self.max_step:
+                # equal pieces of at most max_step (1 % more is still one step: the
+                # logic's 1 ms ticks fall on whole half-cycles)
+                n = math.ceil(h / self.max_step - 0.01)
+                if n > 1:
+                    h /= n
+                    end = self._t + h
+            done = self._step(h)
+            self._t = end if done == h else self._t + done
+            if self._t >= self._rec_next:
                 wrote = self._write_row() or wrote
+                self._rec_next = self._next_record_time(self._t)
         if wrote:
             self._rec_file.flush()
 
@@ -133,12 +198,15 @@ class ServoPlant:
         if not 0 <= c <= C.MAX_COUNT:
             raise ValueError(f"buffer value {counts} outside 0..{C.MAX_COUNT}")
         self.advance_to(t)
-        self._buffer[C.axis_index(axis)] = float(c)
+        i = C.axis_index(axis)
+        self._buffer[i] = float(c)
+        self._idle[i] = False
         self._quiet = False
 
     def set_computer_control(self, on: bool, t: float) -> None:
         self.advance_to(t)
         self._computer = bool(on)
+        self._idle = [False] * C.N_AXES
         self._quiet = False
 
     def set_hand(self, bits: int, t: float) -> None:
@@ -178,7 +246,9 @@ class ServoPlant:
             return
         self._tripped = False
         self._surge[:] = [0.0] * C.N_AXES
+        self._arm[:] = [0.0] * C.N_AXES
         self._drive[:] = [0.0] * C.N_AXES
+        self._idle = [False] * C.N_AXES
         self._disturbed()
 
     def set_lever(self, axis: int | str, value: float, t: float | None = None) -> None:
@@ -204,8 +274,8 @@ class ServoPlant:
 
     @property
     def time(self) -> float:
-        """Machine time of the plant's state (a multiple of dt)."""
-        return self._n * self.dt
+        """Machine time of the plant's state (the last time advanced to)."""
+        return self._t
 
     @property
     def computer_control(self) -> bool:
@@ -220,7 +290,7 @@ class ServoPlant:
 
     @property
     def current(self) -> float:
-        """Motor supply current through the breaker, amperes (last step)."""
+        """Motor supply current through the breaker now, amperes."""
         return self._current
 
     def error_status_word(self) -> int:
@@ -280,16 +350,18 @@ class ServoPlant:
 
     def record(self, csv_path, interval: float = 0.01) -> None:
         """Record the trajectory to a CSV file (a path, or a text file already open with
-        newline=''), one row every ``interval`` seconds of machine time (a multiple of
-        dt) while anything changes, starting with the present state; a row equal to the
+        newline=''), one row at every multiple of ``interval`` seconds of machine time
+        while anything changes, starting with the present state; a row equal to the
         previous one but for the time is not written."""
         self.stop_recording()
-        k = max(1, int(round(interval / self.dt)))
+        if not interval > 0:
+            raise ValueError("the recording interval must be positive")
         self._rec_file = (csv_path if hasattr(csv_path, "write")
                           else open(csv_path, "w", newline=""))
         self._rec_writer = csv.writer(self._rec_file)
         self._rec_writer.writerow(self.CSV_COLUMNS)
-        self._rec_every = k
+        self._rec_interval = float(interval)
+        self._rec_next = self._next_record_time(self._t)
         self._rec_last = None
         self._write_row()
         self._rec_file.flush()
@@ -299,8 +371,13 @@ class ServoPlant:
             self._rec_file.close()
         self._rec_file = None
         self._rec_writer = None
+        self._rec_next = math.inf
 
     close = stop_recording
+
+    def _next_record_time(self, t: float) -> float:
+        """The first multiple of the recording interval after t."""
+        return (math.floor(t / self._rec_interval + 1e-9) + 1) * self._rec_interval
 
     def _write_row(self) -> bool:
         """Write a row if anything changed since the last one (so the file holds only
@@ -334,12 +411,13 @@ class ServoPlant:
             return g, r
         return self.panel.grip, self.panel.rotate
 
-    def _drive_of(self, i: int, f: float, levers) -> float:
-        """The amplifier's output for axis i with filter output f (and the limits)."""
+    def _drive_of(self, i: int, f: float, v: float, p: float, levers) -> float:
+        """The amplifier's output for axis i with filter output f, motor speed v and
+        pot p (and the limits)."""
         if self._tripped:
             return 0.0
         if self._computer:
-            d = f * self._inv_prop[i] - self._vel[i] * self._emf_per_v[i]
+            d = f * self._inv_prop[i] - v * self._emf_per_v[i]
             d = d if d >= -1.0 else -1.0
             d = d if d <= 1.0 else 1.0
             d *= 1.0 if abs(f) >= self._amp_db[i] else 0.0   # dead band: SCRs not fired
@@ -349,7 +427,6 @@ class ServoPlant:
             d = d if d <= 1.0 else 1.0
             d *= 1.0 if abs(lv) >= C.LEVER_DEAD_BAND else 0.0
         # limit switches in series with the motor: block motion out of range only
-        p = self._pos[i]
         if (p >= self._hi_sw[i] and d > 0) or (p <= self._lo_sw[i] and d < 0):
             d *= 0.0
         return d
@@ -363,59 +440,106 @@ class ServoPlant:
                 return False
         return True
 
-    def _step(self) -> None:
-        """One grid step of dt.  An axis whose filter has settled on its bridge
-        error, with no speed, surge or drive, and whose amplifier gives no drive,
-        is left as it is: the full update would give it back unchanged."""
-        dt = self.dt
-        fa, fb = self._fa, self._fb
+    def _coefficients(self, h: float) -> _StepCoefficients:
+        br = C.BREAKER
+        if br is not self._coeff_breaker:
+            self._coeffs.clear()
+            self._coeff_breaker = br
+        co = self._coeffs.get(h)
+        if co is None:
+            if len(self._coeffs) > 4096:
+                self._coeffs.clear()
+            co = self._coeffs[h] = _StepCoefficients(h, br)
+        return co
+
+    def _step(self, h: float, trip_at: float | None = None) -> float:
+        """One step of length h with the inputs as they are; returns the time it
+        covered: less than h if a drive jumps within it (the first half is done
+        instead) or the breaker trips inside it (the step is done again up to the
+        crossing, ``trip_at`` the current there, and trips).  An axis whose filter
+        has settled on its bridge error, with no speed, current or drive, and whose
+        amplifier gives no drive, is left as it is: the full update would give it
+        back unchanged."""
+        co = self._coefficients(h)
         pos, vel, buf = self._pos, self._vel, self._buffer
-        F1, F2, drive, surge = self._f1, self._f2, self._drive, self._surge
+        F1, F2, drive, arm, surge = self._f1, self._f2, self._drive, self._arm, self._surge
         levers = None if self._computer else self.panel.levers.tolist()
         br = C.BREAKER
-        sa, samps, run_amps = self._sa, br.surge_amps, br.run_amps
+        run_amps, samps = br.run_amps, br.surge_amps
+        kap = br.surge_tau / (br.surge_tau - br.current_tau)
+        Ee, Es = co.Ee, co.Es
+        drive_of = self._drive_of
+        stick = self._stick
+        idle = self._idle if self._computer else None
         moving = []
-        amps = [0.0] * C.N_AXES
+        new = []
+        c0 = ce = cs = 0.0           # breaker current: c0 + ce e^(-s/tau_a) + cs e^(-s/tau_s)
+        tm = C.MOTOR_TAU
+        E, ahE, M, mw = co.E, co.ahE, co.M, co.mw
+        c1, r1, e1, c2, r2, e2 = co.c1, co.r1, co.e1, co.c2, co.r2, co.e2
         for i in range(C.N_AXES):
-            # bridge and active filter (exact update for a constant input over dt)
-            u = buf[i] - pos[i]
-            f1, f2 = F1[i], F2[i]
-            if f1 == u and f2 == u and vel[i] == 0.0 and surge[i] == 0.0 \
-                    and drive[i] == 0.0 and self._drive_of(i, u, levers) == 0.0:
+            if idle is not None and idle[i]:
                 continue
-            f2 = u + (f2 - u) * fa + (f1 - u) * fb
-            F1[i] = u + (f1 - u) * fa
-            F2[i] = f2
-            # amplifier and limit switches
-            d = self._drive_of(i, f2, levers)
-            # breaker: running current plus turn-on surges
-            prev = drive[i]
-            ad = abs(d)
-            if d * prev < 0.0:
-                rise = ad
+            b, p, v, f1, f2 = buf[i], pos[i], vel[i], F1[i], F2[i]
+            u = b - p
+            if f1 == u and f2 == u and v == 0.0 and surge[i] == 0.0 \
+                    and arm[i] == 0.0 and drive[i] == 0.0:
+                d0 = drive_of(i, f2, v, p, levers)
+                if d0 == 0.0:
+                    if idle is not None:
+                        idle[i] = True
+                    continue
             else:
-                rise = ad - abs(prev)
-                rise = rise if rise >= 0.0 else 0.0
-            surge[i] = surge[i] * sa + samps * rise
-            amps[i] = run_amps * ad + surge[i]
-            drive[i] = d
+                d0 = drive_of(i, f2, v, p, levers)
+            if d0 == 0.0 and -stick[i] < v < stick[i]:
+                v = 0.0              # stiction: an unpowered crawl stops dead
+            vmax = self._vmax[i]
+            d = d0
+            for corrected in (False, True):
+                # the closed form of _StepCoefficients with the drive d held
+                D = d * vmax
+                w = v - D
+                tw = tm * w
+                u0 = u - tw
+                x1 = E * f1 + u0 * c1 - D * r1 + tw * e1
+                x2 = E * f2 + ahE * f1 + u0 * c2 - D * r2 + tw * e2
+                xv = D + w * M
+                xp = p + D * h + w * mw
+                if corrected:
+                    break
+                d1 = drive_of(i, x2, xv, xp, levers)
+                if d1 == d0:
+                    break
+                if (d1 - d0 > _DRIVE_JUMP or d0 - d1 > _DRIVE_JUMP) and h > _MIN_STEP \
+                        and trip_at is None:
+                    return self._step(0.5 * h)   # a start or a stop: finer steps
+                d = 0.5 * (d0 + d1)  # the drive changes within the step: Heun's mean
+            # armature current and turn-on surge (a reversal starts from zero)
+            a0 = arm[i] if d * drive[i] >= 0.0 else 0.0
+            ad = d if d >= 0.0 else -d
+            rise = samps * kap * (ad - a0) if ad > a0 else 0.0
+            c0 += run_amps * ad
+            ce += run_amps * (a0 - ad) - rise
+            cs += surge[i] + rise
             moving.append(i)
-        self._current = sum(amps)
-        if self._current > br.trip_amps and not self._tripped:
-            self._tripped = True
-            self.trip_time = (self._n + 1) * dt
-            self.trip_count += 1
-            for i in moving:
-                drive[i] = 0.0
-        ma, mb = self._ma, self._mb
-        dz = self._dz
-        for i in moving:
-            # motor: first-order speed response, exact position integral
-            d = drive[i]
-            vt = d * self._vmax[i]
-            dv = vel[i] - vt
-            p = pos[i] + vt * dt + dv * mb
-            v = vt + dv * ma
+            new.append((x1, x2, xv, xp, d, ad + (a0 - ad) * Ee,
+                        surge[i] * Es + rise * (Es - Ee)))
+        end_current = c0 + ce * Ee + cs * Es
+        peak, t_peak = end_current, h
+        if c0 + (ce if ce > 0.0 else 0.0) + (cs if cs > 0.0 else 0.0) > min(
+                self.peak_current, br.trip_amps):     # (a bound of I over the step)
+            peak, t_peak = self._current_peak(c0, ce, cs, h, end_current, br)
+        if trip_at is not None:
+            peak, t_peak = max(peak, trip_at), h
+        elif peak > br.trip_amps and not self._tripped:
+            tau = self._crossing(c0, ce, cs, t_peak, br)
+            if tau < h:
+                return self._step(tau, c0 + ce * math.exp(-tau / br.current_tau)
+                                  + cs * math.exp(-tau / br.surge_tau))
+        if peak > self.peak_current:
+            self.peak_current, self.peak_time = peak, self._t + t_peak
+        for i, (f1, f2, v, p, d, a, s) in zip(moving, new):
+            drive[i], arm[i], surge[i] = d, a, s
             # the limb stops at the end of travel
             if p > self._hi[i]:
                 p = self._hi[i]
@@ -428,24 +552,34 @@ class ServoPlant:
             # stiction: an unpowered motor that has slowed to a crawl stops dead
             if d == 0.0 and abs(v) < self._stick[i]:
                 v = 0.0
-            pos[i] = p
-            vel[i] = v
+            F1[i], F2[i], pos[i], vel[i] = f1, f2, p, v
+        self._current = end_current
+        if (peak > br.trip_amps or trip_at is not None) and not self._tripped:
+            self._tripped = True
+            self.trip_time = self._t + h
+            self.trip_count += 1
+            for i in moving:         # the supply is open: no drive, no current
+                drive[i] = arm[i] = surge[i] = 0.0
+            self._current = 0.0
         # hand relay motors (open loop, fixed speed)
         g, r = self._hand_dirs()
         self._grip_dir, self._rot_dir = g, r
         if g:
-            self.grip = min(C.HAND.grip_max, max(0.0, self.grip + g * C.HAND.grip_rate * dt))
+            self.grip = min(C.HAND.grip_max, max(0.0, self.grip + g * C.HAND.grip_rate * h))
         if r:
-            self.rotation += r * C.HAND.rotation_rate * dt
+            self.rotation += r * C.HAND.rotation_rate * h
         if moving:
+            dz = self._dz
             self._null = tuple((f > z, f < -z) for f, z in zip(F2, dz))
         # at rest?  settle tiny residues so that rest is exactly rest
         self._quiet = False
         if r or any(drive) or any(vel):
-            return
+            return h
         for i in range(C.N_AXES):
             if surge[i] < _EPS:
                 surge[i] = 0.0
+            if arm[i] < _EPS:
+                arm[i] = 0.0
         settled = True
         for i in range(C.N_AXES):
             u = buf[i] - pos[i]
@@ -455,6 +589,40 @@ class ServoPlant:
                 settled = False
         grip_stuck = (g == 0) or (g > 0 and self.grip >= C.HAND.grip_max) or \
                      (g < 0 and self.grip <= 0.0)
-        self._quiet = bool(settled and not any(surge) and grip_stuck
-                           and not any(self._drive_of(i, F2[i], levers)
+        self._quiet = bool(settled and not any(surge) and not any(arm) and grip_stuck
+                           and not any(self._drive_of(i, F2[i], vel[i], pos[i], levers)
                                        for i in range(C.N_AXES)))
+        if self._quiet:
+            self._current = 0.0
+        return h
+
+    @staticmethod
+    def _current_peak(c0, ce, cs, h, end, br) -> tuple[float, float]:
+        """The largest of I(s) = c0 + ce e^(-s/tau_a) + cs e^(-s/tau_s) on (0, h]
+        (I(h) = end) and where it is (I has at most one turning point)."""
+        ta, ts = br.current_tau, br.surge_tau
+        best, where = end, h
+        if ce * cs < 0.0:
+            # I'(s) = 0:  e^(-s (1/ta - 1/ts)) = -cs ta / (ce ts)
+            r = -cs * ta / (ce * ts)
+            if r > 0.0:
+                s = -math.log(r) / (1.0 / ta - 1.0 / ts)
+                if 0.0 < s < h:
+                    val = c0 + ce * math.exp(-s / ta) + cs * math.exp(-s / ts)
+                    if val > best:
+                        best, where = val, s
+        return best, where
+
+    @staticmethod
+    def _crossing(c0, ce, cs, s_hi, br) -> float:
+        """The first s in (0, s_hi] where I(s) reaches trip_amps (I rises up to its
+        peak at s_hi): bisection to well under a microsecond."""
+        ta, ts, lim = br.current_tau, br.surge_tau, br.trip_amps
+        lo, hi = 0.0, s_hi
+        for _ in range(40):
+            mid = 0.5 * (lo + hi)
+            if c0 + ce * math.exp(-mid / ta) + cs * math.exp(-mid / ts) > lim:
+                hi = mid
+            else:
+                lo = mid
+        return hi

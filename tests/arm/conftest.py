@@ -28,22 +28,6 @@ PROGRAMS = Path(__file__).parent / "programs"
 LIB = (PROGRAMS / "lib.dap").read_text()
 
 
-class MeteredPlant(ServoPlant):
-    """A ServoPlant that remembers the peak breaker current (and when it came):
-    the plant itself keeps only the last step's current."""
-
-    def __init__(self, *a, **kw):
-        super().__init__(*a, **kw)
-        self.peak_current = 0.0
-        self.peak_time = None
-
-    def _step(self):
-        super()._step()
-        if self._current > self.peak_current:
-            self.peak_current = self._current
-            self.peak_time = self.time + self.dt
-
-
 def program_source(name_or_text: str, lib: bool = True) -> tuple[str, str]:
     """(file name, text): a file under programs/ or an inline source; the library
     and the installation tables (constants.dap_table_source(): SCAL BIAS RATE RCNT
@@ -151,10 +135,10 @@ class Rig:
 @pytest.fixture
 def arm():
     """Factory: ``arm(program, initial_counts=None, **gpi_kw) -> Rig`` with a
-    MeteredPlant at rest (REST_COUNTS unless initial_counts)."""
+    ServoPlant at rest (REST_COUNTS unless initial_counts)."""
     def make(program: str, initial_counts=None, lib: bool = True, idle_skip=True,
              plant_kw=None, **gpi_kw) -> Rig:
-        plant = MeteredPlant(initial_counts=initial_counts, **(plant_kw or {}))
+        plant = ServoPlant(initial_counts=initial_counts, **(plant_kw or {}))
         return Rig(assemble_program(program, lib), plant, idle_skip, **gpi_kw)
     return make
 

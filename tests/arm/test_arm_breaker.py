@@ -1,6 +1,6 @@
 """The 15 A breaker (section 2.4.1 note) against DAP programs: all seven axes
 started at once from rest trip it; the report's 17 ms spacing does not.  The
-peak current is the plant's own breaker current, metered each 1 ms step."""
+peak current is the plant's own (the exact peak of its breaker current)."""
 import numpy as np
 import pytest
 

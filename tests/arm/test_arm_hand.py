@@ -6,7 +6,7 @@ from manipulator_model import constants as C
 
 GRIP_RATE = C.HAND.grip_rate             # 2 in/s
 ROT_RATE = C.HAND.rotation_rate          # 300 deg/s
-STEP = C.PLANT_DT                        # the plant's zero-order hold: 1 ms
+STEP = C.PLANT_MAX_STEP
 
 
 def run_hand(arm, word, ms, grip=0.0):

@@ -11,7 +11,7 @@ I/O routines and the hand position control (grid tables, hand.dap)::
     s.get("OBUF", 7)
     s.gpi.reports, s.plant.peak_current
 
-The plant remembers its peak breaker current (``MeteredPlant``), and every
+The plant remembers its peak breaker current, and every
 ``OTA '40`` that reached a buffer can be logged with its machine time
 (``log_outputs``).
 """
@@ -33,18 +33,12 @@ LIBS = harness.LIBRARY + ("tables/install.dap", "manip/manio.dap", "tables/grid.
 
 
 class MeteredPlant(ServoPlant):
-    """A ServoPlant that remembers the peak breaker current and every buffer
-    change it was handed (time, axis, value)."""
+    """A ServoPlant that remembers every buffer change it was handed (time, axis,
+    value); the peak breaker current is the plant's own ``peak_current``."""
 
     def __init__(self, *a, **kw):
         super().__init__(*a, **kw)
-        self.peak_current = 0.0
         self.buffer_log: list[tuple[float, int, int]] = []
-
-    def _step(self):
-        super()._step()
-        if self._current > self.peak_current:
-            self.peak_current = self._current
 
     def set_buffer(self, axis, value, t=None):
         self.buffer_log.append((t, axis, value))

@@ -143,13 +143,13 @@ def test_figure_3_22_the_table_under_the_first_path_is_avoided():
     assert H.path_collides(START, ref.fmv, [eff])        # the first path would hit it
     s = start_session([eff])
     samples = []
-    orig = s.plant._step
+    orig = s.plant.advance_to
 
-    def step():
-        orig()
+    def advance_to(t):              # the logic's calls: every 1 ms while moving
+        orig(t)
         if round(s.plant.time * 1000) % 20 == 0:
             samples.append(s.plant.pot_counts())
-    s.plant._step = step
+    s.plant.advance_to = advance_to
     r = s.call("HOPOUT", limit_s=120)
     assert r.a == 0 and r.printed == ""
     assert s.get("GPTR")[0] != ref.index

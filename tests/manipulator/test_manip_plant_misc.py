@@ -33,9 +33,22 @@ def scenario(p, advance_step):
     return p.state()
 
 
+def test_same_inputs_same_result():
+    assert scenario(ServoPlant(), 0.001) == scenario(ServoPlant(), 0.001)
+
+
 @pytest.mark.parametrize("step", [0.0003, 0.01, 0.25])
-def test_result_independent_of_advance_granularity(step):
-    assert scenario(ServoPlant(), step) == scenario(ServoPlant(), 3.0)
+def test_result_nearly_independent_of_advance_granularity(step):
+    """Each interval between two calls is one step (at most max_step), so the
+    calls' spacing changes the result only by the integration's error: well
+    under 0.01 count (tests/manipulator/test_manip_integration.py)."""
+    a, b = scenario(ServoPlant(), step), scenario(ServoPlant(), 3.0)
+    assert a["counts"] == pytest.approx(b["counts"], abs=0.01)
+    assert a["velocity_counts"] == pytest.approx(b["velocity_counts"], abs=1e-6)
+    assert a["rotation"] == pytest.approx(b["rotation"], abs=1e-9)
+    for key in ("time", "buffers", "null_lines", "error_status", "grip", "hand_bits",
+                "breaker_tripped", "limit_switches"):
+        assert a[key] == b[key], key
 
 
 def test_never_reads_host_clock(monkeypatch):
