@@ -378,3 +378,93 @@ def crossing(p, q, box: Box):
 def isct(ihv, fhv, boxes) -> list[int]:
     """Indexes of the obstacles the straight hand line crosses (ISCT)."""
     return [k for k, b in enumerate(boxes) if crossing(ihv, fhv, b) is not None]
+
+
+# ---- obstacle evasion (3.3.4.3.3) -----------------------------------------------
+
+#: How far outside the effective bounds SUBG's goals are: over the top, and the
+#: corners of the X, Y bounds (choice: the report's "top of obstacle plus one inch").
+EVASION_CLEARANCE = 1.0
+EVASION_PATHS = ("over", "counter-clockwise", "clockwise")
+
+
+def _corners(box: Box) -> list[tuple[float, float]]:
+    """The corners of the X, Y bounds, EVASION_CLEARANCE outside, counter-clockwise
+    from (LX, LY)."""
+    c = EVASION_CLEARANCE
+    return [(box.lx - c, box.ly - c), (box.hx + c, box.ly - c),
+            (box.hx + c, box.hy + c), (box.lx - c, box.hy + c)]
+
+
+def evasion_goals(ihv, fhv, box: Box, path: str):
+    """SUBG's hand goals for one path (the last one is fhv), or None: 'over' passes
+    where the hand line enters and leaves the box at its top + 1 in, W and R a third
+    and two thirds of the way; 'counter-clockwise' / 'clockwise' go from the first
+    corner the hand reaches straight (whose next one in that direction it does not)
+    corner after corner until the line to fhv is clear, the M-th of N legs with HZ,
+    W and R M/N of the way.  R turns the shorter way."""
+    ihv, fhv = np.asarray(ihv, dtype=float), np.asarray(fhv, dtype=float)
+    fr = ihv[4] + (fhv[4] - ihv[4] + 180.0) % 360.0 - 180.0
+    end = np.array([fhv[0], fhv[1], fhv[2], fhv[3], fr])
+
+    def between(m, n):
+        return ihv + (end - ihv) * (m / n)
+    if path == "over":
+        t = crossing(ihv, fhv, box)
+        goals = []
+        for m, tt in ((1, t[0]), (2, t[1])):
+            g = between(m, 3)
+            g[:2] = ihv[:2] + (fhv[:2] - ihv[:2]) * tt
+            g[2] = box.z + EVASION_CLEARANCE
+            goals.append(g)
+        return goals + [np.asarray(fhv, dtype=float)]
+    d = 1 if path == "counter-clockwise" else -1
+    cs = _corners(box)
+
+    def sees(p, k):
+        return crossing(p, cs[k % 4], box) is None
+    first = next((k for k in range(4) if sees(ihv, k) and not sees(ihv, k + d)), None)
+    if first is None:
+        return None
+    ks = [first]
+    while not sees(fhv, ks[-1]):
+        if len(ks) == 3:
+            return None
+        ks.append(ks[-1] + d)
+    n = len(ks) + 1
+    goals = []
+    for m, k in enumerate(ks, 1):
+        g = between(m, n)
+        g[:2] = cs[k % 4]
+        goals.append(g)
+    return goals + [np.asarray(fhv, dtype=float)]
+
+
+class Evasion(NamedTuple):
+    path: str                     # one of EVASION_PATHS
+    legs: list                    # (goal hand variables, GridResult) of each leg
+    time: float                   # the sum of the legs' TMAX
+
+
+def subg(imv, ihv, fhv, boxes, k: int, rate_mode=False, n=None, inverse_rates=None):
+    """The quickest evasion path around obstacle ``boxes[k]`` (every leg reachable
+    by GRID and clear of every obstacle), or None; the first of EVASION_PATHS wins
+    a tie."""
+    best = None
+    for path in EVASION_PATHS:
+        goals = evasion_goals(ihv, fhv, boxes[k], path)
+        if goals is None:
+            continue
+        mv, legs, total = np.asarray(imv, dtype=float), [], 0.0
+        for g in goals:
+            r = grid(mv, g, n, inverse_rates)
+            if r.index is None or path_collides(mv, r.fmv, boxes, rate_mode, n,
+                                                inverse_rates):
+                break
+            legs.append((g, r))
+            total += r.tmax
+            mv = r.fmv
+        else:
+            if best is None or total < best.time:
+                best = Evasion(path, legs, total)
+    return best

@@ -73,7 +73,7 @@ def test_rdtc_and_dtct_agree_with_the_model(session):
             ref = H.path_collides(mv_units(aw), mv_units(bw), [box], rate_mode=rate_mode)
             assert (r.a == 1) == ref, (name, a, b, box)
             hits += ref
-            assert r.cycles * 1.72e-6 < 1.5     # a clear path: 0.45 s a straight piece
+            assert r.cycles * 1.72e-6 < 1.5
     assert 10 <= hits <= 50
 
 
@@ -133,8 +133,10 @@ def start_session(boxes):
 
 @pytest.mark.slow
 def test_figure_3_22_the_table_under_the_first_path_is_avoided():
-    """The first path (GRID's optimum) would enter the table's effective bounds;
-    HOPOUT searches the grid time table for a clear one; the plant's pivots and
+    """The first path (GRID's optimum) would enter the table's effective bounds.  The
+    hand line crosses the table, but SUBG finds no path (the goal is above the
+    table, so none around; over, the second leg's optimum would hit it): HOPOUT
+    searches the grid time table for a clear configuration; the plant's pivots and
     hand never enter the operator's bounds."""
     eff = quantised(H.Box.from_operator(*TABLE))
     ref = H.grid(np.array(START), hv_units([C.inches_to_word(v) for v in (
@@ -142,24 +144,118 @@ def test_figure_3_22_the_table_under_the_first_path_is_avoided():
         C.degrees_to_word(90), 0]))
     assert H.path_collides(START, ref.fmv, [eff])        # the first path would hit it
     s = start_session([eff])
-    samples = []
-    orig = s.plant.advance_to
+    a, printed, samples, evasion = hopout_sampled(s)
+    assert a == 0 and printed == b""
+    assert evasion <= EVASION_BUDGET_S
+    assert s.get("GPTR")[0] != ref.index
+    table = H.Box(*TABLE)
+    pts = points(samples)
+    assert len(pts) > 100
+    assert not any(table.contains(p) for pv in pts for p in pv)
+    hand = K.forward_counts(s.plant.pot_counts())
+    goal = hv_units(s.get_signed("FHV", 5))
+    assert np.linalg.norm(hand[:3] - goal[:3]) < 0.3
+
+
+#: SUBG's cases (choice of numbers, found with handopt.subg): the start, the hand
+#: increment (dHX, dHY, dHZ) and the operator's bounds of one obstacle on the hand line
+#: that the first path would hit
+OVER = ([0, 0, 0, 0, 0, 0, 0], (32.8, -9.1, 1.0), (13.1, 19.6, -14.3, 5.2, -36.9))
+AROUND = (START, (-42.5, 46.3, 0.8), (30.6, 50.5, 15.4, 30.9, -31.1))
+EVASIONS = [OVER, AROUND,
+            ([0, 0, 0, 0, 0, 0, 0], (46.7, -4.2, 6.7), (19.8, 26.8, -8.6, 4.4, -35.2)),
+            ([-30, -60, -90, 0, 0, 0, 0], (-35.2, 32.0, 3.7), (-69.5, -49.3, 11.3, 20.7, -15.8)),
+            ([20, 40, 60, 0, 0, 0, 10], (-30.9, -41.8, 7.1), (5.2, 26.7, -31.8, -10.0, -42.2)),
+            (START, (-33.3, 41.6, -6.9), (35.3, 54.9, 15.0, 26.6, -51.1))]
+EVASION_BUDGET_S = 2.0          # "seldom more than two seconds" (section 4.2)
+
+
+def evasion_session(start, dhv, boxes):
+    s = ArmSession(initial_counts=list(K.units_to_counts(start)))
+    put_obstacles(s, boxes)
+    s.call("CIHV")
+    fhv = s.get_signed("IHV", 5)
+    for k in range(3):
+        fhv[k] += C.inches_to_word(dhv[k], "round")
+    s.put("FHV", fhv)
+    return s
+
+
+def model_evasion(s, boxes):
+    imv = mv_units(s.get_signed("IMV", 7))
+    ihv, fhv = hv_units(s.get_signed("IHV", 5)), hv_units(s.get_signed("FHV", 5))
+    assert H.isct(ihv, fhv, boxes) == [0]
+    assert H.path_collides(imv, H.grid(imv, fhv).fmv, boxes)     # the first path hits
+    return H.subg(imv, ihv, fhv, boxes, 0)
+
+
+def hopout_sampled(s, limit_s=120):
+    """HOPOUT: its A, what it typed, the plant's counts every 20 ms and the machine
+    seconds up to the first output (OUTMAN), the evasion."""
+    samples, orig = [], s.plant.advance_to
 
     def advance_to(t):              # the logic's calls: every 1 ms while moving
         orig(t)
         if round(s.plant.time * 1000) % 20 == 0:
             samples.append(s.plant.pot_counts())
     s.plant.advance_to = advance_to
-    r = s.call("HOPOUT", limit_s=120)
-    assert r.a == 0 and r.printed == ""
-    assert s.get("GPTR")[0] != ref.index
-    table = H.Box(*TABLE)
-    pts = np.array([H.pivots(K.counts_to_units(c)) for c in samples])
-    assert len(pts) > 100
+    prog = s.program("HOPOUT")
+    s.load(prog)
+    printed = len(s.machine.asr.printed)
+    cpu = s.machine.cpu
+    cpu.p, c0 = prog.call, cpu.cycles
+    cpu.run(c0 + int(limit_s / 1.72e-6 * 2), breakpoints={prog.image.symbols["OUTMAN"] + 1})
+    evasion = (cpu.cycles - c0) / 2 * 1.72e-6
+    reason = cpu.run(c0 + int(limit_s / 1.72e-6 * 2))
+    assert reason == "HLT" and cpu.p == prog.hlt + 1, reason
+    return cpu.a, bytes(s.machine.asr.printed[printed:]), samples, evasion
+
+
+def points(samples):
+    return np.array([H.pivots(K.counts_to_units(c)) for c in samples])
+
+
+@pytest.mark.parametrize("case,path", [(OVER, "over"), (AROUND, "clockwise")])
+def test_subg_goes_over_or_around_the_obstacle(case, path):
+    """Report 3.3.4.3.3: the hand line crosses one obstacle and the first path would
+    hit it: SUBG's quickest clear path (the float model's), leg by leg; the plant's
+    pivots and hand never enter the operator's bounds; over: the hand passes above
+    the X, Y bounds, around: it never enters them."""
+    start, dhv, op = case
+    eff = quantised(H.Box.from_operator(*op))
+    s = evasion_session(start, dhv, [eff])
+    ref = model_evasion(s, [eff])
+    assert ref.path == path
+    a, printed, samples, evasion = hopout_sampled(s)
+    assert a == 0 and printed == b""
+    assert evasion <= EVASION_BUDGET_S
+    pts = points(samples)
+    table = H.Box(*op)
     assert not any(table.contains(p) for pv in pts for p in pv)
+    over_box = [eff.lx < h[0] < eff.hx and eff.ly < h[1] < eff.hy for h in pts[:, 3]]
+    assert any(over_box) == (path == "over")
     hand = K.forward_counts(s.plant.pot_counts())
     goal = hv_units(s.get_signed("FHV", 5))
     assert np.linalg.norm(hand[:3] - goal[:3]) < 0.3
+
+
+@pytest.mark.slow
+def test_subg_picks_the_models_path():
+    """For six cases SUBG outputs the path the float model picks (the quickest of
+    over, counter-clockwise and clockwise whose legs GRID reaches and DTCT finds
+    clear), within the evasion budget."""
+    for start, dhv, op in EVASIONS:
+        eff = quantised(H.Box.from_operator(*op))
+        s = evasion_session(start, dhv, [eff])
+        ref = model_evasion(s, [eff])
+        r = s.call("ISCT")
+        assert r.a == 1
+        r = s.call("SUBG", limit_s=120)
+        assert r.a == 0
+        legs = s.get_signed("FMV", 7)        # the last leg ends at the model's last leg
+        want = ref.legs[-1][1].fmv
+        assert np.max(np.abs(mv_units(legs)[:4] - want[:4])) < 0.05
+        assert np.max(np.abs(mv_units(legs)[4:] - want[4:])) < 0.05
 
 
 def test_two_obstacles_on_the_hand_line_ask_for_assistance():
@@ -170,6 +266,17 @@ def test_two_obstacles_on_the_hand_line_ask_for_assistance():
     r = s.call("HOPOUT", limit_s=30)
     assert r.a == 3
     assert r.printed == "ASSIST"
+    s.idle(1.0)
+    assert list(s.gpi.logic.buffers) == buffers
+    assert not s.gpi.logic.computer_control
+
+
+def test_an_unreachable_goal_beyond_an_obstacle_gets_a_message_and_nothing_moves():
+    eff = quantised(H.Box.from_operator(*OVER[2]))
+    s = evasion_session(OVER[0], (150.0, 0.0, 0.0), [eff])
+    buffers = list(s.gpi.logic.buffers)
+    r = s.call("HOPOUT", limit_s=30)
+    assert (r.a, r.printed) == (2, "OUT OF REACH")
     s.idle(1.0)
     assert list(s.gpi.logic.buffers) == buffers
     assert not s.gpi.logic.computer_control
