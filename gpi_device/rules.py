@@ -61,9 +61,6 @@ class RuleMonitor:
         self.callback = callback
         self.limit = limit
         self.enabled = True
-        # rules a program breaks on purpose (e.g. a software A/D routine outputs its
-        # trials in Manual mode, which is rule 3's hazard by design)
-        self.ignored: set[int] = set()
         self._last_io_time = None    # time of the last INA/OTA that started a sequence
         self._last_io_name = ""
 
@@ -109,12 +106,7 @@ class RuleMonitor:
             return None
         return (p - 1) & 0o77777 if isinstance(p, int) else None
 
-    def ignore(self, *rules: int) -> None:
-        self.ignored.update(rules)
-
     def _report(self, rule: int, instruction: str, detail: str) -> None:
-        if rule in self.ignored:
-            return
         now = self.gpi.clock.now
         rep = RuleReport(now, self.gpi.clock.seconds(now), self._address(), rule,
                          instruction, detail)

@@ -11,7 +11,6 @@ REST = list(C.REST_COUNTS)
 
 def run_sad(arm, pots, wait_ms=51):
     rig = arm("sad.dap", initial_counts=pots)
-    rig.gpi.rules.ignore(3)          # the trials go out in Manual mode on purpose
     rig.deposit("TW", [-wait_ms])
     rig.log_ocps()
     rig.run(limit_s=2.0)
@@ -28,9 +27,11 @@ def test_software_ad_converges_in_ten_trials_in_half_a_second(arm, seed):
     trials = [o for o in rig.ocps if o[0] == 6]           # one error word per trial
     assert len(trials) == 10
     assert 0.50 <= rig.seconds <= 0.52                    # ten 51 ms trials
-    # the arm never left Manual mode and never moved
+    # Computer Control only for the 0.2 ms of each trial's output: the arm is
+    # back in Manual mode and has not moved, the breaker held, no rule broken
     assert not rig.gpi.logic.computer_control
-    assert rig.plant.pot_counts() == pytest.approx(pots, abs=1e-12)
+    assert rig.plant.pot_counts() == pytest.approx(pots, abs=0.001)
+    assert not rig.plant.breaker_tripped and rig.plant.peak_current < 8.0
     assert rig.rules() == []
 
 

@@ -239,8 +239,9 @@ def test_O_octout_puts_the_words_in_the_buffers(exe):
 
 def test_S_sad_then_T0(exe):
     exe.script(["M A X 3 T"])
-    exe.gpi.rules.ignore(3)                 # SAD's trials go out in Manual mode, by design
+    exe.gpi.rules.clear()
     exe.script(["S"])
+    assert exe.gpi.reports == [] and not exe.state()["breaker_tripped"]
     out = exe.script(["T 0"])
     words = dict(re.findall(r"\b(SP|EP|WP|SR|X|Y|Z) ([0-7]+)\b", out))
     pots = exe.state()["counts"]

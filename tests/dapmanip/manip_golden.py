@@ -31,11 +31,9 @@ def fmv_words(units):
             else C.inches_to_word(units[a.name]) for a in C.AXIS_TABLE]
 
 
-def _simple(entry, counts=None, puts=(), before=(), keys=None, ignore=(), limit_s=5.0):
+def _simple(entry, counts=None, puts=(), before=(), keys=None, limit_s=5.0):
     def case():
         s = ArmSession(initial_counts=counts)
-        for rule in ignore:
-            s.gpi.rules.ignore(rule)
         for name, words in puts:
             s.put(name, words)
         for name in before:
@@ -67,7 +65,7 @@ CASES = {
     "OUTMAN small": _simple("OUTMAN", puts=SMALL_FMV, before=("IMVR",)),
     "RATE small": _simple("RATE", puts=SMALL_FMV, before=("IMVR", "SETMAX"),
                           limit_s=30),
-    "SAD pose": _simple("SAD", POSE_COUNTS, ignore=(3,)),
+    "SAD pose": _simple("SAD", POSE_COUNTS),
     "GRID pose": _simple("GRID", POSE_COUNTS, puts=HAND_FHV, before=("CIHV",)),
     "HOPOUT pose": _simple("HOPOUT", POSE_COUNTS, puts=HAND_FHV, before=("CIHV",),
                            limit_s=60),

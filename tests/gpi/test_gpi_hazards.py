@@ -180,16 +180,6 @@ def test_ota_then_ocp06_with_axis_zero_is_not_a_rule1_break():
     assert sim.gpi.reports == []
 
 
-def test_ignored_rules_are_not_reported():
-    sim = Sim()
-    sim.gpi.rules.ignore(3)
-    sim.ocp(2); sim.ocp(1); sim.ocp(4)
-    assert sim.gpi.reports == []
-    sim.ota_wait(1)
-    sim.ocp(2)                         # rule 1 still reported
-    assert [r.rule for r in sim.gpi.reports] == [1]
-
-
 def test_hazards_happen_with_the_monitor_disabled():
     sim = Sim(FakePlant(pots=POTS))
     sim.gpi.rules.enabled = False
