@@ -126,8 +126,6 @@ class ServoPlant:
         self._hand_bits = 0
         self.grip = float(grip)
         self.rotation = float(rotation)
-        self._grip_dir = 0
-        self._rot_dir = 0
         self._tripped = False
         self.trip_time: float | None = None
         self.trip_count = 0
@@ -563,14 +561,16 @@ class ServoPlant:
             self._current = 0.0
         # hand relay motors (open loop, fixed speed)
         g, r = self._hand_dirs()
-        self._grip_dir, self._rot_dir = g, r
         if g:
             self.grip = min(C.HAND.grip_max, max(0.0, self.grip + g * C.HAND.grip_rate * h))
         if r:
             self.rotation += r * C.HAND.rotation_rate * h
         if moving:
-            dz = self._dz
-            self._null = tuple((f > z, f < -z) for f, z in zip(F2, dz))
+            dz, null = self._dz, list(self._null)
+            for i in moving:
+                f, z = F2[i], dz[i]
+                null[i] = (f > z, f < -z)
+            self._null = tuple(null)
         # at rest?  settle tiny residues so that rest is exactly rest
         self._quiet = False
         if r or any(drive) or any(vel):
