@@ -253,7 +253,10 @@ def dap_grid_words() -> dict[str, list[int]]:
         "MSIN": [lin(g.M * math.sin(math.radians(a))) for a in GRID_EP],
         "MCOS": [lin(g.M * math.cos(math.radians(a))) for a in GRID_EP],
         "CTAB": [pack_constraint(e) - (0x10000 if pack_constraint(e) & 0x8000 else 0)
-                 for e in CONSTRAINTS[:CTAB_ROWS * N_EP]],
+                 for i in range(CTAB_ROWS) for e in CONSTRAINTS[i * N_EP:(i + 1) * N_EP]
+                 if e is not None],
+        "GCTO": SP_OFFSET - CTAB_HALF_WIDTH,
+        "GCTH": SP_OFFSET + CTAB_HALF_WIDTH,
         "SRLO": C.degrees_to_word(BOUNDS[6]),
         "SRHI": C.degrees_to_word(BOUNDS[7]),
     }
@@ -278,8 +281,21 @@ assert all(CONSTRAINTS[-1 - k] == mirrored(e) for k, e in enumerate(CONSTRAINTS)
     "the constraint table is not symmetric about SP = EP = 0: GRID cannot mirror it"
 
 
+def _half_width() -> int:
+    """The zero flag is exactly |EP - SP| more than this many grid steps (limbs
+    closer than the least relative angle): the DAP table holds only the entries
+    inside, row by row."""
+    w = max(abs(j - i - SP_OFFSET) for k, e in enumerate(CONSTRAINTS) if e is not None
+            for i, j in [divmod(k, N_EP)])
+    assert all((e is None) == (abs(j - i - SP_OFFSET) > w)
+               for k, e in enumerate(CONSTRAINTS) for i, j in [divmod(k, N_EP)]), \
+        "the zero flags are not a band about EP = SP: GRID cannot skip them"
+    return w
+
+
 #: Index of the first SP grid angle in GANG (the EP grid, which contains SP's).
 SP_OFFSET = GRID_EP.index(GRID_SP[0])
+CTAB_HALF_WIDTH = _half_width()
 
 
 # ---- obstacles (3.3.4.3) -----------------------------------------------------------

@@ -162,7 +162,11 @@ GRID_TITLES = (
     ("", "WP, LOW BYTE = HIGHEST WP + 128, UNITS OF 1/128 REV; 0 = THE"),
     ("", "ZERO FLAG, NO WP ALLOWED (DOCS/HARDWARE.MD, DERIVATION).  ONLY"),
     ("", "THE ROWS SP <= 0: THE TABLE IS SYMMETRIC ABOUT SP = EP = 0, SO"),
-    ("", "GRID READS (SP, EP) > 0 AS (-SP, -EP) WITH -WP"),
+    ("", "GRID READS (SP, EP) > 0 AS (-SP, -EP) WITH -WP; AND OF EACH ROW"),
+    ("", "(SP INDEX I) ONLY THE EP INDEXES I+GCTO..I+GCTH: THE OTHERS"),
+    ("", "ARE THE ZERO FLAG (LIMBS CLOSER THAN 45 DEG)"),
+    ("GCTO", "FIRST EP INDEX OF ROW I IN CTAB, MINUS I"),
+    ("GCTH", "LAST EP INDEX OF ROW I IN CTAB, MINUS I"),
     ("GNSP", "NUMBER OF SP GRID ANGLES"),
     ("GNEP", "NUMBER OF EP GRID ANGLES"),
     ("OBSM", "OBSTACLE MARGIN, B8 IN (EFFECTIVE BOUNDS, 3.3.4.3.1)"),
@@ -183,7 +187,7 @@ def generate_grid() -> str:
     cards += [f"* {lab + ' - ' if lab else '       '}{title}" for lab, title in GRID_TITLES]
     cards.append("*")
     for lab in ("GANG", "SPAN", "LSIN", "LCOS", "MSIN", "MCOS", "XRCH", "YRCH", "ZRCH",
-                "SRLO", "SRHI", "CTAB",
+                "SRLO", "SRHI", "CTAB", "GCTO", "GCTH",
                 "GNSP", "GNEP", "OBSM"):
         cards.append(_card("", "SUBR", lab))
     cards.append(_card("", "REL", ""))
@@ -207,11 +211,15 @@ def generate_grid() -> str:
         dec(lab, words[lab], C.LINEAR, f"ABS({text}) REACHABLE")
     for lab in ("SRLO", "SRHI"):
         dec(lab, words[lab], C.ANGLE, f"{C.word_to_degrees(words[lab]):.3f} DEG")
-    for k, (e, w) in enumerate(zip(H.CONSTRAINTS, words["CTAB"])):
+    stored = [(k, e) for k, e in enumerate(H.CONSTRAINTS[:H.CTAB_ROWS * H.N_EP])
+              if e is not None]
+    assert len(stored) == len(words["CTAB"])
+    for n, ((k, e), w) in enumerate(zip(stored, words["CTAB"])):
         sp, ep = H.GRID_SP[k // H.N_EP], H.GRID_EP[k % H.N_EP]
-        what = "ZERO FLAG" if e is None else f"WP {e[0]}..{e[1]}"
-        cards.append(_card("CTAB" if k == 0 else "", "OCT", f"{C.to_pattern(w):o}",
-                           f"SP {sp:g} EP {ep:g} {what}"))
+        cards.append(_card("CTAB" if n == 0 else "", "OCT", f"{C.to_pattern(w):o}",
+                           f"SP {sp:g} EP {ep:g} WP {e[0]}..{e[1]}"))
+    cards.append(_card("GCTO", "DEC", str(words["GCTO"]), "GRID STEPS"))
+    cards.append(_card("GCTH", "DEC", str(words["GCTH"]), "GRID STEPS"))
     cards.append(_card("GNSP", "DEC", str(H.N_SP), "SP ANGLES"))
     cards.append(_card("GNEP", "DEC", str(H.N_EP), "EP ANGLES"))
     dec("OBSM", C.inches_to_word(C.OBSTACLE_MARGIN), C.LINEAR, "IN")

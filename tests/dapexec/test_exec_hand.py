@@ -38,3 +38,28 @@ def test_g_moves_the_hand_and_t_4_shows_fhv(exe):
     hand = K.forward_counts(exe.plant.pot_counts())
     assert abs(hand[0] - 10) < 0.3 and abs(hand[1] + 20) < 0.3 and abs(hand[2] + 50) < 0.3
     assert exe.gpi.reports == []
+
+
+def words(exe, label, n):
+    return [w - 0x10000 if w & 0x8000 else w for w in exe.m.examine(exe.labels[label], n)]
+
+
+def test_h_increments_and_absolute_values_keep_the_other_hand_variables(exe):
+    out = exe.script(["H I X 10 Z 5 T"])
+    assert out == "H I X 10 Z 5 T\n> "
+    ihv, fhv = words(exe, "IHV", 5), words(exe, "FHV", 5)
+    assert [f - i for f, i in zip(fhv, ihv)] == [10 * 128, 0, 5 * 128, 0, 0]
+    hand = K.forward_counts(exe.plant.pot_counts())
+    assert max(abs(hand[k] - fhv[k] / 128) for k in range(3)) < 0.3
+    exe.script(["H A W 30 Y -4 Y 6 T"])                   # the last value counts
+    ihv, fhv = words(exe, "IHV", 5), words(exe, "FHV", 5)
+    assert fhv == [ihv[0], 6 * 128, ihv[2], C.degrees_to_word(30, "round"), ihv[4]]
+    hand = K.forward_counts(exe.plant.pot_counts())
+    assert abs(hand[1] - 6) < 0.3 and abs(hand[3] - 30) < 1
+
+
+def test_h_wrong_letters_get_a_slash_and_out_of_reach_a_message(exe):
+    out = exe.script(["H Q A S X 1 T"])                   # Q: no mode; S: not a hand variable
+    assert out.startswith("H Q/ A S/ X 1 T\n")
+    out = exe.script(["H I X 200 T"])
+    assert out == "H I X 200 T\nOUT OF REACH\n> "

@@ -8,9 +8,10 @@ import pytest
 from execrun import ExecRun
 from tools.boot import ROOT
 
-#: typed after the interrupted part, each when the program waits (F, G: part 2)
+#: typed after the interrupted part, each when the program waits (F, G, H: part 2)
 HAND_KEYS = ["F A T1\r", "60\r", "80\r", "-20\r", "20\r", "-70\r", "F T\r", "G\r",
-             "40\r", "30\r", "-60\r", "90\r", "90\r", "T 6\r", "G\r", "150\r", "0\r",
+             "40\r", "30\r", "-60\r", "90\r", "90\r", "T 6\r", "H I X -10 Z 5 T\r",
+             "T 6\r", "G\r", "150\r", "0\r",
              "0\r", "0\r", "0\r", "F R T2\r", "F I\r"]
 # each item typed when the program waits for input (after a prompt such as DIST:)
 KEYS = ["T 5\r", "V", "7.5\r", "T 5\r", "M A X 10.5 Y -3 T\r", "T 6\r", "M I X 1O",

@@ -45,7 +45,14 @@ def test_hopout_reaches_the_goal_faster_than_with_sp_ep_held(dx, dz):
     fmv = mv_units(s.get_signed("FMV", 7))
     # the program's solution is the goal (equation 3), to its word resolution
     assert np.max(np.abs(K.forward(fmv)[:3] - goal[:3])) < 0.05
-    # the arm, read from the plant (its potentiometers), is there
+    # the arm, read from the plant (its potentiometers), is there.  Where the error
+    # comes from: the program's solution (above, word resolution), FBUF's rounding
+    # to whole counts (half a count an axis), the servo stopping inside the null
+    # detector's dead zone (0.6 count an axis); one count of SR, X, Y or EP moves
+    # the hand more than 0.1 in (docs/hardware.md), so 0.1 in cannot be promised
+    buffers = np.array(s.gpi.logic.buffers, dtype=float)
+    assert np.max(np.abs(buffers - K.units_to_counts(fmv))) <= 0.5 + 1e-6
+    assert np.max(np.abs(buffers - np.array(s.plant.pot_counts()))) <= 0.6
     hand = K.forward_counts(s.plant.pot_counts())
     err = np.linalg.norm(hand[:3] - goal[:3])
     assert err <= hand_error_bound(fmv), err

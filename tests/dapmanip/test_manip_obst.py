@@ -282,6 +282,22 @@ def test_an_unreachable_goal_beyond_an_obstacle_gets_a_message_and_nothing_moves
     assert not s.gpi.logic.computer_control
 
 
+def test_phck_tells_the_travel_limits_through_flim(session):
+    """The hand commands output through PHCK (and SUBG's legs), which calls FLIM as
+    M does: a variable beyond the travel goes to its limit and a line says so
+    (GRID's configurations are inside the travel, so this is the guard)."""
+    s = session
+    put_obstacles(s, [])
+    s.put("IMV", mv_words(START))
+    s.put("FMV", mv_words(START[:4] + [200.0, 0.0, 0.0]))
+    r = s.call("PHCK", limit_s=60)
+    assert r.a == 0
+    assert r.printed.startswith("LIMIT X ") and r.printed.endswith("\r\n")
+    limited = mv_units(s.get_signed("FMV", 7))[4]
+    assert limited == pytest.approx(C.AXIS_BY_NAME["X"].travel_hi, abs=0.2)
+    s.call("ETST", limit_s=60)
+
+
 def test_an_empty_table_costs_little(session):
     s = session
     put_obstacles(s, [])
