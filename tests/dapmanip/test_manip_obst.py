@@ -204,9 +204,11 @@ def hopout_sampled(s, limit_s=120):
     printed = len(s.machine.asr.printed)
     cpu = s.machine.cpu
     cpu.p, c0 = prog.call, cpu.cycles
-    cpu.run(c0 + int(limit_s / 1.72e-6 * 2), breakpoints={prog.image.symbols["OUTMAN"] + 1})
+    reason = cpu.run(c0 + int(limit_s / 1.72e-6 * 2),
+                     breakpoints={prog.image.symbols["OUTMAN"] + 1})
     evasion = (cpu.cycles - c0) / 2 * 1.72e-6
-    reason = cpu.run(c0 + int(limit_s / 1.72e-6 * 2))
+    if reason != "HLT":                 # at the first output: on to the end
+        reason = cpu.run(c0 + int(limit_s / 1.72e-6 * 2))
     assert reason == "HLT" and cpu.p == prog.hlt + 1, reason
     return cpu.a, bytes(s.machine.asr.printed[printed:]), samples, evasion
 
