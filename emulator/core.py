@@ -20,6 +20,9 @@ disagree are decided in docs/emulator.md (one place), and marked "choice" below.
 """
 from __future__ import annotations
 
+import types
+
+from . import blocks as BLK
 from . import isa as ISA
 from .divide import USUAL_STEPS as USUAL_DIV_STEPS
 from .divide import divide as hsa_divide
@@ -30,6 +33,23 @@ SKIP_COST = ISA.FETCH + ISA.SKIP_EXTRA
 OPR_COST = ISA.FETCH + ISA.OPERATE_EXTRA
 JMP_COST = ISA.FETCH + ISA.MR[0o01][1]
 B_COST = {name: ISA.FETCH + extra for name, extra in ISA.GENERIC_B.values()}
+HOT = 4                 # a block is translated at the 4th time its start is reached
+WR_MAX = 8              # a word stored into under blocks this often is interpreted
+_BLOCK_CODE = {}        # block source -> code object, shared by every machine built
+
+
+def _compile_block(src, name):
+    """The code object of a block's function, compiled as a closure over the names
+    of build() (blocks.FREE), so it reads and assigns the same register cells."""
+    code = _BLOCK_CODE.get(src)
+    if code is None:
+        wrapper = ("def _cells():\n    " + " = ".join(BLK.FREE) + " = None\n"
+                   + "".join("    " + ln + "\n" for ln in src.splitlines()))
+        outer = compile(wrapper, f"<emulator block {name}>", "exec").co_consts[0]
+        code = next(c for c in outer.co_consts if isinstance(c, types.CodeType))
+        _BLOCK_CODE[src] = code
+    return code
+
 
 def build(cfg, M, bus, clock, devtab, ic):
     model = cfg.model
@@ -55,6 +75,19 @@ def build(cfg, M, bus, clock, devtab, ic):
     # wait_loop: the I/O that did not skip (wl_hit), and the state after the last time
     wl_hit = -1; wl_p = -1; wl_st = None; wl_snap = None; wl_cyc = 0; wl_ic = 0
     wl_gen = None; wl_cool = 0; wl_wait = 0
+    # blocks (emulator/blocks.py), translated for the plain and the extended mode:
+    # BT[address] is the block starting there, None for "interpret", unk for "not
+    # looked at yet".  A block's id is its start (+ size in extended mode); CF[address]
+    # is set for every word a block was translated from; BE[id] the run (EP) in which
+    # its words were last checked, as a word may be changed from outside between runs
+    use_blocks = cfg.blocks
+    BT = None; NOBLK = None
+    BT_OF = {}                      # EXT -> block table
+    MACH = {e: BLK.Machine(pmask, big, e, size if e else 0) for e in (False, True)}
+    CF = bytearray(size); WR = bytearray(size); BE = [0] * (2 * size); EP = 0
+    heat = bytearray(2 * size)
+    spans = {}; bwords = {}; cover = {}
+    ilog = None             # a list: (half-cycle, P) of every interrupt taken, for tests
 
     # ---------------------------------------------------------------- addressing
     def EA(w):
@@ -93,6 +126,8 @@ def build(cfg, M, bus, clock, devtab, ic):
         location of the upper bank.  Hot paths inline the common case."""
         if ea & 0o37760:
             M[ea] = v
+            if CF[ea]:
+                inval(ea)
         elif ea == 0:
             M[0] = v
         elif ea < 16:
@@ -452,6 +487,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             ea = addr
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             return 4
@@ -462,6 +499,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             ea = ((P - 1) & 0o77000) | addr
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             return 4
@@ -472,6 +511,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             ea = (addr + M[0]) & xmask
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             return 4
@@ -482,6 +523,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             return 4
@@ -497,6 +540,8 @@ def build(cfg, M, bus, clock, devtab, ic):
                 n = INDIRECT
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             return 4 + n
@@ -512,6 +557,8 @@ def build(cfg, M, bus, clock, devtab, ic):
                 n = INDIRECT
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             return 4 + n
@@ -522,6 +569,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             ea, n = EA(w)
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             return 4 + n
@@ -534,11 +583,15 @@ def build(cfg, M, bus, clock, devtab, ic):
             SC = A & 0o77
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             ea |= 1
             if ea & 0o37760:
                 M[ea] = B
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, B)
             return 6
@@ -551,11 +604,15 @@ def build(cfg, M, bus, clock, devtab, ic):
             SC = A & 0o77
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             ea |= 1
             if ea & 0o37760:
                 M[ea] = B
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, B)
             return 6
@@ -568,11 +625,15 @@ def build(cfg, M, bus, clock, devtab, ic):
             SC = A & 0o77
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             ea |= 1
             if ea & 0o37760:
                 M[ea] = B
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, B)
             return 6
@@ -585,11 +646,15 @@ def build(cfg, M, bus, clock, devtab, ic):
             SC = A & 0o77
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             ea |= 1
             if ea & 0o37760:
                 M[ea] = B
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, B)
             return 6
@@ -607,11 +672,15 @@ def build(cfg, M, bus, clock, devtab, ic):
             SC = A & 0o77
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             ea |= 1
             if ea & 0o37760:
                 M[ea] = B
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, B)
             return 6 + n
@@ -629,11 +698,15 @@ def build(cfg, M, bus, clock, devtab, ic):
             SC = A & 0o77
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             ea |= 1
             if ea & 0o37760:
                 M[ea] = B
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, B)
             return 6 + n
@@ -646,11 +719,15 @@ def build(cfg, M, bus, clock, devtab, ic):
             SC = A & 0o77
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             ea |= 1
             if ea & 0o37760:
                 M[ea] = B
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, B)
             return 6 + n
@@ -1020,6 +1097,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             ea = addr
             if ea & 0o37760:
                 M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
             P = (ea + 1) & pmask
@@ -1032,6 +1111,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             ea = ((P - 1) & 0o77000) | addr
             if ea & 0o37760:
                 M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
             P = (ea + 1) & pmask
@@ -1044,6 +1125,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             ea = (addr + M[0]) & xmask
             if ea & 0o37760:
                 M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
             P = (ea + 1) & pmask
@@ -1056,6 +1139,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
             if ea & 0o37760:
                 M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
             P = (ea + 1) & pmask
@@ -1073,6 +1158,8 @@ def build(cfg, M, bus, clock, devtab, ic):
                 n = INDIRECT
             if ea & 0o37760:
                 M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
             P = (ea + 1) & pmask
@@ -1090,6 +1177,8 @@ def build(cfg, M, bus, clock, devtab, ic):
                 n = INDIRECT
             if ea & 0o37760:
                 M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
             P = (ea + 1) & pmask
@@ -1102,6 +1191,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             ea, n = EA(w)
             if ea & 0o37760:
                 M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
             P = (ea + 1) & pmask
@@ -1115,6 +1206,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             v = (M[ea] + 1) & 0xFFFF
             if ea & 0o37760:
                 M[ea] = v
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, v)
             if not v:
@@ -1131,6 +1224,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             v = (M[ea] + 1) & 0xFFFF
             if ea & 0o37760:
                 M[ea] = v
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, v)
             if not v:
@@ -1147,6 +1242,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             v = (M[ea] + 1) & 0xFFFF
             if ea & 0o37760:
                 M[ea] = v
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, v)
             if not v:
@@ -1161,6 +1258,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             v = (M[ea] + 1) & 0xFFFF
             if ea & 0o37760:
                 M[ea] = v
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, v)
             if not v:
@@ -1180,6 +1279,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             v = (M[ea] + 1) & 0xFFFF
             if ea & 0o37760:
                 M[ea] = v
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, v)
             if not v:
@@ -1199,6 +1300,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             v = (M[ea] + 1) & 0xFFFF
             if ea & 0o37760:
                 M[ea] = v
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, v)
             if not v:
@@ -1213,6 +1316,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             v = (M[ea] + 1) & 0xFFFF
             if ea & 0o37760:
                 M[ea] = v
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, v)
             if not v:
@@ -1328,6 +1433,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             v = M[ea]
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             A = v
@@ -1341,6 +1448,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             v = M[ea]
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             A = v
@@ -1354,6 +1463,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             v = M[ea]
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             A = v
@@ -1367,6 +1478,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             v = M[ea]
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             A = v
@@ -1385,6 +1498,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             v = M[ea]
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             A = v
@@ -1403,6 +1518,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             v = M[ea]
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             A = v
@@ -1416,6 +1533,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             v = M[ea]
             if ea & 0o37760:
                 M[ea] = A
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, A)
             A = v
@@ -1594,6 +1713,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             ea = addr
             if ea & 0o37760:
                 M[ea] = M[0]
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, M[0])
             return 4
@@ -1604,6 +1725,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             ea = ((P - 1) & 0o77000) | addr
             if ea & 0o37760:
                 M[ea] = M[0]
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, M[0])
             return 4
@@ -1614,6 +1737,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             ea = (addr + M[0]) & xmask
             if ea & 0o37760:
                 M[ea] = M[0]
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, M[0])
             return 4
@@ -1624,6 +1749,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask
             if ea & 0o37760:
                 M[ea] = M[0]
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, M[0])
             return 4
@@ -1639,6 +1766,8 @@ def build(cfg, M, bus, clock, devtab, ic):
                 n = INDIRECT
             if ea & 0o37760:
                 M[ea] = M[0]
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, M[0])
             return 4 + n
@@ -1654,6 +1783,8 @@ def build(cfg, M, bus, clock, devtab, ic):
                 n = INDIRECT
             if ea & 0o37760:
                 M[ea] = M[0]
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, M[0])
             return 4 + n
@@ -1664,6 +1795,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             ea, n = EA(w)
             if ea & 0o37760:
                 M[ea] = M[0]
+                if CF[ea]:
+                    inval(ea)
             else:
                 write_low(ea, M[0])
             return 4 + n
@@ -1907,7 +2040,9 @@ def build(cfg, M, bus, clock, devtab, ic):
             mode = "xc" if w & 0o1000 else "xz"
         else:
             mode = "c" if w & 0o1000 else "z"
-        return FACT[(name, mode)](w, (w & 0o777) & pmask)
+        h = FACT[(name, mode)](w, (w & 0o777) & pmask)
+        h.mr = name             # for classify()
+        return h
 
     # ------------------------------------------------------------- generic B
     def g_hlt(cost=B_COST["HLT"]):
@@ -2088,6 +2223,7 @@ def build(cfg, M, bus, clock, devtab, ic):
                 C = 1
             A = ax
             return OPR_COST + ISA.TWO_PASS if setaz else OPR_COST
+        h.cost = OPR_COST + ISA.TWO_PASS if setaz else OPR_COST
         return h
 
     # ------------------------------------------------------------- shifts
@@ -2164,6 +2300,7 @@ def build(cfg, M, bus, clock, devtab, ic):
                 A = v
             SC = B & 0o77           # shifts leave B's low bits in SC (AW, schematics)
             return cost
+        h.cost = cost
         return h
 
     # ------------------------------------------------------------- skips
@@ -2270,6 +2407,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             return cost
         period = cost + JMP_COST
         n = 0x10000 - v                     # IRSs still to come; the last one skips
+        if CF[ea]:                          # a counter inside translated code
+            inval(ea)
         if period * n < span:               # the loop ends before the event
             M[ea] = 0
             P = (P + 1) & pmask
@@ -2383,6 +2522,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             reason = (f"illegal instruction {w:06o} ({ISA.mnemonic(w)}) at {P:06o}: "
                       f"not on the {model.name}")
             return 0
+        h.stops = True
         return h
 
     # ------------------------------------------------------------- tables
@@ -2413,36 +2553,161 @@ def build(cfg, M, bus, clock, devtab, ic):
         return h
 
     def retable():
-        nonlocal T, stop, xmask
+        nonlocal T, stop, xmask, BT, NOBLK
         xmask = pmask & (0o77777 if EXT else 0o37777)
         key = (EXT, DP, ext_off)
         t = tables.get(key)
         if t is None:
             t = tables[key] = [None] * 65536
         T = t
-        stop = 0                 # the inner loop must pick up the new table
+        # blocks are translated in single-precision mode, not while leaving extended
+        if use_blocks and not DP and not ext_off:
+            BT = BT_OF.get(EXT)
+            if BT is None:
+                BT = BT_OF[EXT] = [unk] * size
+        else:
+            if NOBLK is None:
+                NOBLK = [None] * size
+            BT = NOBLK
+        # (the inner loop reads T and BT afresh at every instruction: no need to stop)
+
+    # ------------------------------------------------------------- blocks
+    SIMPLE_OF = {h: name for name, h in OPR.items()}
+    SIMPLE_OF.update({g_iab: "IAB", g_sca: "SCA", g_nop: "NOP"})
+
+    def classify(w):
+        """What the interpreter makes of word ``w``, for blocks.translate: ("mr", name,
+        extra), ("skip",), ("simple", name, cost), ("call", w, cost) or None."""
+        h = T[w] or decode_into(w)
+        name = SIMPLE_OF.get(h)
+        if name is not None:                # (an illegal word run as a NOP too)
+            return ("simple", name, h.__defaults__[0])
+        op = (w >> 10) & 0o17
+        if getattr(h, "stops", False) or op == 0o14:
+            return None
+        if op:
+            name = h.mr
+            return ("mr", name, ISA.LDX_EXTRA if name == "LDX" else ISA.MR_EXTRA[name])
+        ft = w >> 14
+        if ft == 2:
+            return ("skip",)
+        if ft in (1, 3) and hasattr(h, "cost"):      # shifts, the 516's gate codes
+            return ("call", w, h.cost)
+        return None
+
+    def step1():
+        """One instruction by the interpreter (a block's way out at its first word)."""
+        nonlocal P, cyc
+        w = M[P]
+        P = (P + 1) & pmask
+        cyc += (T[w] or decode_into(w))()
+        ic[0] += 1
+
+    def unk():
+        """The first times an address starts a run of instructions: interpret, and
+        translate the block starting there once it is reached again."""
+        p = P
+        i = p + size if EXT else p
+        h = heat[i] + 1
+        if h < HOT:
+            heat[i] = h
+            return step1()
+        b = make_block(p, i)
+        BT[p] = b
+        if b is None:
+            step1()
+
+    def make_block(p, i):
+        words = {}
+        for x in range(p, min(p + BLK.MAX_LEN + 2, size)):
+            if WR[x] >= WR_MAX:  # a word the program keeps changing: interpreted
+                break
+            words[x] = M[x]
+        r = BLK.translate(p, words, classify, MACH[EXT])
+        if r is None:            # interpreted, until one of its first two words changes
+            watch(i, p, min(p + 2, size))
+            return None
+        src, (lo, hi), _ = r
+        code = _compile_block(src, f"'{p:o}")
+        fn = types.FunctionType(code, globals(), code.co_name, None,
+                                tuple(CELLS[n] for n in code.co_freevars))
+        watch(i, lo, hi)
+        BE[i] = EP
+        return fn
+
+    def watch(i, lo, hi):
+        """Block ``i`` was made from the words lo..hi-1: a store there drops it."""
+        spans[i] = (lo, hi); bwords[i] = M[lo:hi]
+        for x in range(lo, hi):
+            cover.setdefault(x, set()).add(i)
+            CF[x] = 1
+
+    def drop(s):
+        """Forget block (or failed translation) ``s``: its start is looked at again."""
+        lo, hi = spans.pop(s)
+        del bwords[s]
+        BT_OF[s >= size][s % size] = unk; heat[s] = 0
+        for x in range(lo, hi):
+            c = cover.get(x)
+            if c is not None:
+                c.discard(s)
+                if not c:
+                    del cover[x]; CF[x] = 0
+
+    def inval(ea):
+        """A store hit a word blocks were translated from: drop them."""
+        if WR[ea] < 255:
+            WR[ea] += 1
+        for s in list(cover.get(ea, ())):
+            drop(s)
+
+    def stale(s):
+        """First entry of block ``s`` in this run: are its words still the same?"""
+        if M[spans[s][0]:spans[s][1]] == bwords[s]:
+            BE[s] = EP
+        else:
+            drop(s)
+
+    def poke(ea, v):
+        """A store by a device (the RTC's memory increment)."""
+        M[ea] = v
+        if CF[ea]:
+            inval(ea)
 
     # ------------------------------------------------------------- execution
     def inner():
         nonlocal P, cyc
-        t = T
         m = M
         pm = pmask
         count = 0
-        while True:
-            try:
-                while cyc < stop:
-                    w = m[P]
-                    P = (P + 1) & pm
-                    cyc += t[w]()
-                    count += 1
-                break
-            except TypeError:
-                if t[w] is not None:
-                    raise
-                decode_into(w)          # first execution of this word: decode, retry
-                P = (P - 1) & pm
+        while cyc < stop:
+            b = BT[P]
+            if b is None:
+                w = m[P]
+                P = (P + 1) & pm
+                h = T[w]
+                if h is None:
+                    h = decode_into(w)  # first execution of this word
+                cyc += h()
+                count += 1
+            else:
+                b()                     # a block, or unk()
         ic[0] += count
+
+    def inner_counted(n):
+        """At most ``n`` instructions, interpreted, with no loop skipped (a skip would
+        count past ``n``): the machine an instruction-counted run has always had."""
+        nonlocal P, cyc, skip_ok
+        keep = skip_ok
+        skip_ok = False
+        k = 0
+        while cyc < stop and k < n:
+            w = M[P]
+            P = (P + 1) & pmask
+            cyc += (T[w] or decode_into(w))()
+            k += 1
+        ic[0] += k
+        skip_ok = keep
 
     def inner_slow(bps, tracer, first):
         nonlocal P, cyc, halted, reason, stop
@@ -2462,6 +2727,8 @@ def build(cfg, M, bus, clock, devtab, ic):
         nonlocal PI, P, cyc, EXT, pme, jkeep, start_req
         PI = False
         start_req = False
+        if ilog is not None:
+            ilog.append((cyc, P))
         if model.has_ext:
             pme = EXT
             if not EXT:
@@ -2475,8 +2742,9 @@ def build(cfg, M, bus, clock, devtab, ic):
 
     def run(limit, bps=(), tracer=None, max_instr=None):
         """Run until HLT, a stop, a breakpoint or machine time ``limit``."""
-        nonlocal halted, reason, stop, enb, PI, cyc, start_held, loop_seen, wl_p, wl_hit
+        nonlocal halted, reason, stop, enb, PI, cyc, start_held, loop_seen, wl_p, wl_hit, EP
         halted = False; reason = ""
+        EP += 1                 # memory may have been written from outside since
         loop_seen = wl_p = wl_hit = -1    # loops are skipped once seen whole in this run
         if T is None:
             retable()
@@ -2507,16 +2775,18 @@ def build(cfg, M, bus, clock, devtab, ic):
             if enb == 1:
                 enb = 2
                 stop = cyc + 1
-            elif max_instr is not None:
+            elif max_instr is not None and slow:
                 stop = min(cyc + 1, limit)
             else:
                 stop = min(limit, clock.next_time)
-                if wl_hit >= 0:
+                if wl_hit >= 0 and max_instr is None:
                     wait_loop(stop)
             if slow:
                 inner_slow(bps, tracer, first)
                 if halted and reason.startswith("breakpoint"):
                     break
+            elif max_instr is not None:
+                inner_counted(max_instr - ic[0])
             else:
                 inner()
             first = False
@@ -2565,10 +2835,10 @@ def build(cfg, M, bus, clock, devtab, ic):
     def get(name):
         return {"A": A, "B": B, "P": P, "C": C, "X": M[0], "SC": SC, "PI": PI,
                 "MASK": mask, "EXT": EXT, "DP": DP, "SS": SS, "CYC": cyc,
-                "HALTED": halted, "REASON": reason, "ENB": enb}[name]
+                "HALTED": halted, "REASON": reason, "ENB": enb, "BLOCKS": len(spans)}[name]
 
     def put(name, v):
-        nonlocal A, B, P, C, SC, PI, mask, SS, cyc, unprot, skip_ok
+        nonlocal A, B, P, C, SC, PI, mask, SS, cyc, unprot, skip_ok, ilog
         if name == "A": A = v & 0xFFFF
         elif name == "B": B = v & 0xFFFF
         elif name == "P": P = v & pmask
@@ -2581,6 +2851,7 @@ def build(cfg, M, bus, clock, devtab, ic):
         elif name == "CYC": cyc = v; clock.now = v
         elif name == "PROTECT": unprot = not v
         elif name == "IDLE_SKIP": skip_ok = bool(v)
+        elif name == "ILOG": ilog = v
         else: raise KeyError(name)
 
     def pc_now():
@@ -2590,8 +2861,14 @@ def build(cfg, M, bus, clock, devtab, ic):
         nonlocal halted, reason, stop
         halted = True; reason = why; stop = 0
 
+    def _cells():               # the cells a block's function closes over
+        return (A, B, C, SC, P, cyc, M, CF, ic, T, stop, inval, write_low, step1,
+                BE, EP, stale, SS)
+    CELLS = dict(zip(_cells.__code__.co_freevars, _cells.__closure__))
+    assert set(BLK.FREE) <= set(CELLS)
+
     clock.wake = wake
     bus.on_irq = irq_wake
     return dict(run=run, get=get, put=put, steal=steal, press_start=press_start,
                 master_clear=master_clear, pc=pc_now,
-                request_stop=request_stop)
+                request_stop=request_stop, poke=poke)

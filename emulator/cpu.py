@@ -15,10 +15,11 @@ class CPUConfig:
     """What varies between machines; see isa.MODELS and docs/emulator.md."""
 
     def __init__(self, model: isa.Model, illegal: str = "stop", idle_skip: bool = True,
-                 protect_keyin: bool | None = None):
+                 protect_keyin: bool | None = None, blocks: bool = True):
         self.model = model
         self.illegal = illegal              # "stop" (default) or "nop"
         self.idle_skip = idle_skip
+        self.blocks = blocks                # translate runs of instructions (blocks.py)
         self.protect_keyin = model.protect_keyin if protect_keyin is None else protect_keyin
 
 
@@ -79,6 +80,14 @@ class CPU:
     def set_idle_skip(self, on: bool) -> None:
         self._core["put"]("IDLE_SKIP", on)
 
+    def blocks(self) -> int:
+        """How many translated blocks there are (emulator/blocks.py)."""
+        return self._core["get"]("BLOCKS")
+
+    def log_interrupts(self, log: list | None) -> None:
+        """Append (half-cycle, P) of every interrupt taken to ``log`` (None: stop)."""
+        self._core["put"]("ILOG", log)
+
     def set_protect(self, on: bool) -> None:
         self._core["put"]("PROTECT", on)
 
@@ -107,6 +116,11 @@ class CPU:
         """The START button while running: a start-button interrupt request held
         for ``hold`` half-cycles (AW's model)."""
         self._core["press_start"](hold)
+
+    def poke(self, address: int, word: int) -> None:
+        """A store by a device during a run (a translated block reading the word is
+        dropped, emulator/blocks.py)."""
+        self._core["poke"](address, word)
 
     def steal(self, half_cycles: int) -> None:
         """A break cycle taken by a device (RTC increment, DMC transfer)."""

@@ -10,6 +10,8 @@ what they mean for programs and what the 116 is taken to do.
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 USUAL_STEPS = 18       # half-cycle steps when no second correction step is needed
 
 
@@ -18,6 +20,7 @@ def _signed(w: int) -> int:
     return w - ((w & 0x8000) << 1)
 
 
+@lru_cache(maxsize=1 << 16)   # a pure function of three words; diagnostics repeat them
 def divide(a: int, b: int, m: int) -> tuple[int, int, int, int]:
     """Divide A,B (A signed, B's low 15 bits) by M, words in and out.
 

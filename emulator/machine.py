@@ -19,7 +19,8 @@ class Machine:
 
     def __init__(self, model: str = "ddp116", memory_words: int | None = None,
                  illegal: str = "stop", idle_skip: bool = True,
-                 protect_keyin: bool | None = None, devices: bool = True):
+                 protect_keyin: bool | None = None, devices: bool = True,
+                 blocks: bool = True):
         if model not in isa.MODELS:
             raise ValueError(f"unknown machine {model!r}; choose from {', '.join(isa.MODELS)}")
         self.model = isa.MODELS[model]
@@ -29,7 +30,7 @@ class Machine:
         self.clock = Clock(self.model.cycle_us)
         self.bus = Bus(self.clock)
         self.memory = [0] * words
-        self.cpu = CPU(CPUConfig(self.model, illegal, idle_skip, protect_keyin),
+        self.cpu = CPU(CPUConfig(self.model, illegal, idle_skip, protect_keyin, blocks),
                        self.memory, self.bus, self.clock)
         if devices:
             self._standard_devices()

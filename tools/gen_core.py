@@ -90,12 +90,14 @@ def cost_of(name: str) -> int:
 
 
 def _expand_write(line: str) -> list[str]:
-    """WRITE(v): the common store inline, the few low addresses through write_low."""
+    """WRITE(v): the common store inline, the few low addresses through write_low; a
+    store into a word a block was translated from drops the block (emulator/blocks.py)."""
     if not line.lstrip().startswith("WRITE("):
         return [line]
     pad = line[:len(line) - len(line.lstrip())]
     value = line.strip()[len("WRITE("):-1]
     return [f"{pad}if ea & 0o37760:", f"{pad}    M[ea] = {value}",
+            f"{pad}    if CF[ea]:", f"{pad}        inval(ea)",
             f"{pad}else:", f"{pad}    write_low(ea, {value})"]
 
 

@@ -38,9 +38,8 @@ class RealTimeClock(Device):
 
     def _tick(self):
         self.start_timer(self.period, self._tick, "RTC tick")
-        mem = self.cpu.memory
-        v = (mem[COUNTER] + 1) & 0xFFFF
-        mem[COUNTER] = v
+        v = (self.cpu.memory[COUNTER] + 1) & 0xFFFF
+        self.cpu.poke(COUNTER, v)
         self.cpu.steal(BREAK_HALF_CYCLES)
         if v == 0:
             self._request(True)

@@ -2,16 +2,27 @@
 
 The diagnostic's teletype lines must appear exactly as in the transcript Adrian
 Wise's emulator printed; only the number of pass lines completed before the limit
-may differ (a different but faithful timing model).
+may differ (a different but faithful timing model).  The machine the run leaves
+(half-cycles, instruction count, registers, all of memory, every interrupt's
+instant) must be the one the interpreter alone leaves (translated blocks,
+emulator/blocks.py, change nothing): diagnostics_golden.json, written by
+``python3 -m tests.emulator.regen_diag_golden`` with blocks off.
 """
+import hashlib
 import io
 import re
+from array import array
+from pathlib import Path
 
 import pytest
 
 from emulator.machine import Machine
 from emulator.monitor import Monitor
+from tests.goldens import GoldenFile
 from tests.shared_data import TAPES, need
+
+CASES = ("ab16_cct4", "ab16_cmt5", "o16_11t1")
+GOLDEN = Path(__file__).with_name("diagnostics_golden.json")
 
 PASS_LINE = re.compile(r"^(PS\s*\d+|END OF PASS|X16-08T1 PASS)")
 
@@ -25,12 +36,34 @@ def teletype_lines(text: str) -> list[str]:
     return out
 
 
-def run_script(name: str) -> list[str]:
+def run_script(name: str, blocks: bool = True) -> tuple[list[str], dict]:
+    """The teletype lines and the machine's end state (sums of memory and interrupts)."""
     script = need(TAPES / "VT" / f"{name}.script")
     out = io.StringIO()
-    mon = Monitor(Machine("h316", memory_words=32768), out=out)
+    m = Machine("h316", memory_words=32768, blocks=blocks)
+    interrupts = []
+    m.cpu.log_interrupts(interrupts)
+    mon = Monitor(m, out=out)
     mon.run_script(script)
-    return teletype_lines(out.getvalue())
+    state = dict(cycles=m.cpu.cycles, instructions=m.cpu.instructions,
+                 registers=m.cpu.registers(),
+                 memory=hashlib.sha1(array("H", m.memory).tobytes()).hexdigest(),
+                 interrupts=len(interrupts),
+                 interrupt_times=hashlib.sha1(repr(interrupts).encode()).hexdigest())
+    return teletype_lines(out.getvalue()), state
+
+
+def measure(name):
+    """The golden: the interpreter alone."""
+    return run_script(name, blocks=False)[1]
+
+
+def load():
+    return GoldenFile(GOLDEN).load()
+
+
+def write(values):
+    GoldenFile(GOLDEN).write(values)
 
 
 def split(lines):
@@ -38,10 +71,11 @@ def split(lines):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["ab16_cct4", "ab16_cmt5", "o16_11t1"])
+@pytest.mark.parametrize("name", CASES)
 def test_verification_tape_prints_its_transcript(name):
     expected = teletype_lines(need(TAPES / "VT" / f"{name}.expected").read_text())
-    ours = run_script(name)
+    ours, state = run_script(name)
+    assert state == load()[name]
     exp_text, exp_pass = split(expected)
     our_text, our_pass = split(ours)
     assert our_text == exp_text
