@@ -58,7 +58,7 @@ SIMPLE = {
 REGISTERS = ("A", "B", "C", "SC", "P", "cyc")
 # every name of core.build a block may read (the closure it is given)
 FREE = REGISTERS + ("M", "CF", "ic", "T", "stop", "inval", "write_low", "step1",
-                    "BE", "EP", "stale", "SS")
+                    "BE", "EP", "stale", "SS", "decode_into")
 
 
 class Machine:
@@ -260,6 +260,17 @@ def _skip(w, a, mach, out):
     out.acc += cost; out.n += 1
 
 
+def _tail(w, a, mach, out):
+    """The block's last instruction, one it does not translate (I/O, HLT, DIV, a
+    loop core.py skips...): its interpreter handler, called where the interpreter
+    would call it (P past it, the time at its start); whatever it does to P, the
+    time, the tables or ``stop`` takes effect after the block."""
+    out.emit(f"cyc += {out.acc}\nic[0] += {out.n + 1}\nP = {(a + 1) & mach.pmask}\n"
+             f"cyc += (T[{w}] or decode_into({w}))()\nreturn")
+    out.n += 1
+    return "tail"
+
+
 def translate(start, words, classify, mach):
     """Source of the block starting at ``start`` (``words``: address -> word, enough
     of memory from ``start`` on; ``classify(w)`` says what the interpreter makes of a
@@ -274,14 +285,20 @@ def translate(start, words, classify, mach):
             break
         w = words[a]
         kind = classify(w)
-        if kind is None:
-            break
         at, n0, mark = out.acc, out.n, len(out.lines)
+        if kind is None:
+            end = _tail(w, a, mach, out)
+            last_at = at
+            a += 1
+            break
         if kind[0] == "mr":
             r = _mr(kind, w, a, mach, out, words)
             if r is False:
                 del out.lines[mark:]
                 out.acc, out.n = at, n0
+                end = _tail(w, a, mach, out)
+                last_at = at
+                a += 1
                 break
             last_at = at
             if isinstance(r, int):

@@ -33,8 +33,9 @@ SKIP_COST = ISA.FETCH + ISA.SKIP_EXTRA
 OPR_COST = ISA.FETCH + ISA.OPERATE_EXTRA
 JMP_COST = ISA.FETCH + ISA.MR[0o01][1]
 B_COST = {name: ISA.FETCH + extra for name, extra in ISA.GENERIC_B.values()}
-HOT = 4                 # a block is translated at the 4th time its start is reached
+HOT = 32                # a block is translated the 32nd time its start is reached
 WR_MAX = 8              # a word stored into under blocks this often is interpreted
+SHIFT_MEMO = 4096       # results a shift word remembers
 _BLOCK_CODE = {}        # block source -> code object, shared by every machine built
 
 
@@ -87,6 +88,7 @@ def build(cfg, M, bus, clock, devtab, ic):
     CF = bytearray(size); WR = bytearray(size); BE = [0] * (2 * size); EP = 0
     heat = bytearray(2 * size)
     spans = {}; bwords = {}; cover = {}
+    translated = {}                 # (EXT, start, the words it saw) -> blocks.translate's
     ilog = None             # a list: (half-cycle, P) of every interrupt taken, for tests
 
     # ---------------------------------------------------------------- addressing
@@ -2234,8 +2236,8 @@ def build(cfg, M, bus, clock, devtab, ic):
         cost = ISA.FETCH + ISA.SHIFT_EXTRA + n * ISA.SHIFT_PER_PLACE
         if not model.full_516 and "/" in name:
             return illegal(w)
-        def h():
-            nonlocal A, B, C, SC
+        def shifted(A, B, C):
+            """(A, B, C) after the shift, place by place as the hardware does it."""
             if long_:
                 if arith and not rot:
                     # 31-bit A,B (B bit 1 not involved)
@@ -2245,15 +2247,11 @@ def build(cfg, M, bus, clock, devtab, ic):
                         for _ in range(n):
                             v = (v << 1) & 0x7FFFFFFF
                             if (v >> 30) != s: c = 1
-                        C = c
                     else:
                         sign = A >> 15; c = C
                         for _ in range(n):
                             c = v & 1; v = (v >> 1) | (sign << 30)
-                        C = c
-                    A = (v >> 15) & 0xFFFF; B = b1 | (v & 0x7FFF)
-                    SC = B & 0o77
-                    return cost
+                    return (v >> 15) & 0xFFFF, b1 | (v & 0x7FFF), c
                 v = (A << 16) | B; width = 32; top = 1 << 31
             else:
                 v = A; width = 16; top = 0x8000
@@ -2293,13 +2291,36 @@ def build(cfg, M, bus, clock, devtab, ic):
                     else:
                         v >>= 1
                     c = out
-            C = c
             if long_:
-                A = v >> 16; B = v & 0xFFFF
-            else:
-                A = v
-            SC = B & 0o77           # shifts leave B's low bits in SC (AW, schematics)
-            return cost
+                return v >> 16, v & 0xFFFF, c
+            return v, B, c
+        # a shift is a pure function of A (A and B for the long ones) and C: the
+        # results are remembered (a word's shifts see few distinct operands)
+        memo = {}
+        if long_:
+            def h():
+                nonlocal A, B, C, SC
+                k = (A << 17) | (B << 1) | C
+                r = memo.get(k)
+                if r is None:
+                    r = shifted(A, B, C)
+                    if len(memo) < SHIFT_MEMO:
+                        memo[k] = r
+                A, B, C = r
+                SC = B & 0o77           # shifts leave B's low bits in SC (AW, schematics)
+                return cost
+        else:
+            def h():
+                nonlocal A, C, SC
+                k = (A << 1) | C
+                r = memo.get(k)
+                if r is None:
+                    r = shifted(A, B, C)
+                    if len(memo) < SHIFT_MEMO:
+                        memo[k] = r
+                A, _, C = r
+                SC = B & 0o77
+                return cost
         h.cost = cost
         return h
 
@@ -2618,14 +2639,21 @@ def build(cfg, M, bus, clock, devtab, ic):
             step1()
 
     def make_block(p, i):
-        words = {}
-        for x in range(p, min(p + BLK.MAX_LEN + 2, size)):
+        end = min(p + BLK.MAX_LEN + 2, size)
+        for x in range(p, end):
             if WR[x] >= WR_MAX:  # a word the program keeps changing: interpreted
+                end = x
                 break
-            words[x] = M[x]
-        r = BLK.translate(p, words, classify, MACH[EXT])
+        key = (EXT, p, tuple(M[p:end]))
+        r = translated.get(key, False)
+        if r is False:
+            r = BLK.translate(p, dict(zip(range(p, end), key[2])), classify, MACH[EXT])
+            if len(translated) > 1 << 14:
+                translated.clear()
+            translated[key] = r
         if r is None:            # interpreted, until one of its first two words changes
-            watch(i, p, min(p + 2, size))
+            if end > p:          # (for ever if the first keeps changing)
+                watch(i, p, min(p + 2, end))
             return None
         src, (lo, hi), _ = r
         code = _compile_block(src, f"'{p:o}")
@@ -2863,7 +2891,7 @@ def build(cfg, M, bus, clock, devtab, ic):
 
     def _cells():               # the cells a block's function closes over
         return (A, B, C, SC, P, cyc, M, CF, ic, T, stop, inval, write_low, step1,
-                BE, EP, stale, SS)
+                BE, EP, stale, SS, decode_into)
     CELLS = dict(zip(_cells.__code__.co_freevars, _cells.__closure__))
     assert set(BLK.FREE) <= set(CELLS)
 

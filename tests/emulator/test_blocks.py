@@ -31,6 +31,14 @@ CUR, IDX, IND = 0o001000, 0o040000, 0o100000
 DEV = 0o30
 
 CODE, SUB_AT, HANDLER, DATA_CUR = 0o1000, 0o1600, 0o1700, 0o1740
+
+
+@pytest.fixture(autouse=True)
+def translate_early(monkeypatch):
+    """Blocks from the second time an address is reached (core.HOT), so that these
+    short programs run mostly as blocks, dropped and translated again."""
+    from emulator import core
+    monkeypatch.setattr(core, "HOT", 2)
 DATA, PTRS, CONSTS = 0o300, 0o200, 0o100
 
 
@@ -229,8 +237,8 @@ def test_blocks_are_used_and_dropped():
     for blocks in (True, False):
         m = Machine("ddp116", blocks=blocks)
         m.deposit(0o1000, loop)
-        m.deposit(0o300, [0, 3, (-10) & 0xFFFF, ADD | 0o301, SUB | 0o301])
+        m.deposit(0o300, [0, 3, (-100) & 0xFFFF, ADD | 0o301, SUB | 0o301])
         m.cpu.p = 0o1000
         assert m.cpu.run() == "HLT"
-        assert m.memory[0o300] == (3 - 27) & 0xFFFF and m.cpu.cycles == 10 * 36 - 2 + 3
-        assert m.cpu.instructions == 10 * 9 - 1 + 1 and (m.cpu.blocks() > 0) == blocks
+        assert m.memory[0o300] == (3 - 3 * 99) & 0xFFFF and m.cpu.cycles == 100 * 36 - 2 + 3
+        assert m.cpu.instructions == 100 * 9 - 1 + 1 and (m.cpu.blocks() > 0) == blocks
