@@ -150,8 +150,9 @@ GRID_TITLES = (
     ("LSIN", "L SIN FSP, FSP = -105..105 BY 15 (B8 IN); INSIDE MSIN"),
     ("", "WHEN L = M (THE SAME WORDS)"),
     ("LCOS", "L COS FSP (B8 IN); INSIDE MCOS WHEN L = M"),
-    ("MSIN", "M SIN FEP, FEP = -180..180 BY 15 (B8 IN)"),
-    ("MCOS", "M COS FEP (B8 IN)"),
+    ("MSIN", "M SIN FEP, FEP = -180..180 BY 15 (B8 IN); RUNS ON TO 270"),
+    ("", "DEG WHEN MCOS IS INSIDE IT"),
+    ("MCOS", "M COS FEP (B8 IN): M SIN (FEP + 90 DEG), INSIDE MSIN"),
     ("XRCH", "BOUNDARY TABLE: ABS(MX) AT MOST XRCH (B8 IN); THE TRAVEL"),
     ("", "IS SYMMETRIC ABOUT THE ORIGIN"),
     ("YRCH", "ABS(MY) AT MOST YRCH"),
@@ -200,7 +201,19 @@ def generate_grid() -> str:
     sp_rows = slice(H.SP_OFFSET, H.SP_OFFSET + H.N_SP)
     shared = all(words[lm] == words[mm][sp_rows] for lm, mm in (("LSIN", "MSIN"),
                                                                  ("LCOS", "MCOS")))
-    tables = (("MSIN", "LSIN"), ("MCOS", "LCOS")) if shared else (
+    # M cos FEP is M sin (FEP + 90 deg): MSIN runs on a quarter turn further and
+    # MCOS starts a quarter turn inside it, when the rounded words agree
+    q = round(90 / C.GRID_STEP_DEG)
+    n = len(words["MSIN"])
+    folded = shared and words["MCOS"][:n - q] == words["MSIN"][q:]
+    if folded:
+        names = {0: "MSIN", H.SP_OFFSET: "LSIN", q: "MCOS", q + H.SP_OFFSET: "LCOS"}
+        assert len(names) == 4
+        sines = words["MSIN"] + words["MCOS"][n - q:]
+        for k, w in enumerate(sines):
+            a = H.GRID_EP[0] + k * C.GRID_STEP_DEG
+            dec(names.get(k, ""), w, C.LINEAR, f"SIN {a:g} DEG")
+    tables = () if folded else (("MSIN", "LSIN"), ("MCOS", "LCOS")) if shared else (
         ("LSIN", None), ("LCOS", None), ("MSIN", None), ("MCOS", None))
     for lab, inner in tables:
         angles = H.GRID_EP if lab[0] == "M" else H.GRID_SP
