@@ -39,6 +39,10 @@ MR_PLAIN = {
     "STX": "STORE M[0]",
     "MPY": "a = A - ((A & 0x8000) << 1)\nm = M[ea]\nm -= (m & 0x8000) << 1\n"
            "p = a * m\nA = (p >> 15) & 0xFFFF\nB = p & 0x7FFF\nSC = (B << 2) & 0o74",
+    # double-precision mode (DBL): LDA ADD SUB are these (DST, two stores, is not here)
+    "DLD": "SC = A & 0o77\nA = M[ea & ~1]\nB = M[ea | 1]",
+    "DAD": "dpadd(ea, 1)",
+    "DSB": "dpadd(ea, -1)",
 }
 
 # operate (generic A) and the simple generic B codes, by mnemonic; core.py's handlers
@@ -58,7 +62,7 @@ SIMPLE = {
 REGISTERS = ("A", "B", "C", "SC", "P", "cyc")
 # every name of core.build a block may read (the closure it is given)
 FREE = REGISTERS + ("M", "CF", "ic", "T", "stop", "inval", "write_low", "step1",
-                    "BE", "EP", "stale", "SS", "decode_into")
+                    "BE", "EP", "stale", "SS", "decode_into", "dpadd")
 
 
 class Machine:
@@ -66,10 +70,11 @@ class Machine:
     the memory size and the addressing mode (extended or not); ``base`` numbers the
     blocks of this mode apart from the other's (core.build)."""
 
-    def __init__(self, pmask: int, big: bool, ext: bool, base: int):
+    def __init__(self, pmask: int, big: bool, ext: bool, dp: bool, base: int):
         self.pmask = pmask
         self.big = big and not ext          # the bank bit comes from P
         self.ext = ext
+        self.dp = dp                        # double precision: LDA is DLD... (decoded so)
         self.base = base
 
 
@@ -329,7 +334,7 @@ def translate(start, words, classify, mach):
     elif end == "loop":
         out.emit(f"cyc += {out.acc}\nic[0] += {out.n}\nif cyc + {last_at} >= stop:")
         out.emit(f"P = {start}\nreturn", 3)
-    src = [f"def block_{start:o}{'x' if mach.ext else ''}():",
+    src = [f"def block_{start:o}{'x' if mach.ext else ''}{'d' if mach.dp else ''}():",
            f"    nonlocal {', '.join(REGISTERS)}",
            f"    if BE[{mach.base + start}] != EP:",
            f"        return stale({mach.base + start})",

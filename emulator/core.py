@@ -76,19 +76,21 @@ def build(cfg, M, bus, clock, devtab, ic):
     # wait_loop: the I/O that did not skip (wl_hit), and the state after the last time
     wl_hit = -1; wl_p = -1; wl_st = None; wl_snap = None; wl_cyc = 0; wl_ic = 0
     wl_gen = None; wl_cool = 0; wl_wait = 0
-    # blocks (emulator/blocks.py), translated for the plain and the extended mode:
-    # BT[address] is the block starting there, None for "interpret", unk for "not
-    # looked at yet".  A block's id is its start (+ size in extended mode); CF[address]
+    # blocks (emulator/blocks.py), translated for each mode (extended or not, double
+    # precision or not): BT[address] is the block starting there, None for
+    # "interpret", unk for "not looked at yet".  A block's id is its start + size x
+    # the mode's number (0-3, MODE_NO); CF[address]
     # is set for every word a block was translated from; BE[id] the run (EP) in which
     # its words were last checked, as a word may be changed from outside between runs
     use_blocks = cfg.blocks
     BT = None; NOBLK = None
-    BT_OF = {}                      # EXT -> block table
-    MACH = {e: BLK.Machine(pmask, big, e, size if e else 0) for e in (False, True)}
-    CF = bytearray(size); WR = bytearray(size); BE = [0] * (2 * size); EP = 0
-    heat = bytearray(2 * size)
+    MODES = [(e, d) for e in (False, True) for d in (False, True)]
+    BT_OF = {}                      # (EXT, DP) -> block table
+    MACH = {md: BLK.Machine(pmask, big, md[0], md[1], size * i) for i, md in enumerate(MODES)}
+    CF = bytearray(size); WR = bytearray(size); BE = [0] * (4 * size); EP = 0
+    heat = bytearray(4 * size)
     spans = {}; bwords = {}; cover = {}
-    translated = {}                 # (EXT, start, the words it saw) -> blocks.translate's
+    translated = {}                 # (mode, start, the words it saw) -> blocks.translate's
     ilog = None             # a list: (half-cycle, P) of every interrupt taken, for tests
 
     # ---------------------------------------------------------------- addressing
@@ -2581,11 +2583,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         if t is None:
             t = tables[key] = [None] * 65536
         T = t
-        # blocks are translated in single-precision mode, not while leaving extended
-        if use_blocks and not DP and not ext_off:
-            BT = BT_OF.get(EXT)
+        # blocks are translated in each mode, not while leaving extended mode
+        if use_blocks and not ext_off:
+            BT = BT_OF.get((EXT, DP))
             if BT is None:
-                BT = BT_OF[EXT] = [unk] * size
+                BT = BT_OF[(EXT, DP)] = [unk] * size
         else:
             if NOBLK is None:
                 NOBLK = [None] * size
@@ -2593,6 +2595,7 @@ def build(cfg, M, bus, clock, devtab, ic):
         # (the inner loop reads T and BT afresh at every instruction: no need to stop)
 
     # ------------------------------------------------------------- blocks
+    DP_NAMES = {dp: sp for sp, dp in DP_OF.items()}
     SIMPLE_OF = {h: name for name, h in OPR.items()}
     SIMPLE_OF.update({g_iab: "IAB", g_sca: "SCA", g_nop: "NOP"})
 
@@ -2608,7 +2611,11 @@ def build(cfg, M, bus, clock, devtab, ic):
             return None
         if op:
             name = h.mr
-            return ("mr", name, ISA.LDX_EXTRA if name == "LDX" else ISA.MR_EXTRA[name])
+            if name == "LDX":
+                return ("mr", name, ISA.LDX_EXTRA)
+            if name in DP_NAMES:
+                return ("mr", name, ISA.MR_EXTRA[DP_NAMES[name]] + ISA.DP_EXTRA)
+            return ("mr", name, ISA.MR_EXTRA[name])
         ft = w >> 14
         if ft == 2:
             return ("skip",)
@@ -2628,7 +2635,7 @@ def build(cfg, M, bus, clock, devtab, ic):
         """The first times an address starts a run of instructions: interpret, and
         translate the block starting there once it is reached again."""
         p = P
-        i = p + size if EXT else p
+        i = p + MACH[(EXT, DP)].base
         h = heat[i] + 1
         if h < HOT:
             heat[i] = h
@@ -2644,10 +2651,10 @@ def build(cfg, M, bus, clock, devtab, ic):
             if WR[x] >= WR_MAX:  # a word the program keeps changing: interpreted
                 end = x
                 break
-        key = (EXT, p, tuple(M[p:end]))
+        key = (EXT, DP, p, tuple(M[p:end]))
         r = translated.get(key, False)
         if r is False:
-            r = BLK.translate(p, dict(zip(range(p, end), key[2])), classify, MACH[EXT])
+            r = BLK.translate(p, dict(zip(range(p, end), key[3])), classify, MACH[(EXT, DP)])
             if len(translated) > 1 << 14:
                 translated.clear()
             translated[key] = r
@@ -2674,7 +2681,7 @@ def build(cfg, M, bus, clock, devtab, ic):
         """Forget block (or failed translation) ``s``: its start is looked at again."""
         lo, hi = spans.pop(s)
         del bwords[s]
-        BT_OF[s >= size][s % size] = unk; heat[s] = 0
+        BT_OF[MODES[s // size]][s % size] = unk; heat[s] = 0
         for x in range(lo, hi):
             c = cover.get(x)
             if c is not None:
@@ -2891,7 +2898,7 @@ def build(cfg, M, bus, clock, devtab, ic):
 
     def _cells():               # the cells a block's function closes over
         return (A, B, C, SC, P, cyc, M, CF, ic, T, stop, inval, write_low, step1,
-                BE, EP, stale, SS, decode_into)
+                BE, EP, stale, SS, decode_into, dpadd)
     CELLS = dict(zip(_cells.__code__.co_freevars, _cells.__closure__))
     assert set(BLK.FREE) <= set(CELLS)
 

@@ -4,7 +4,8 @@ Every program here runs twice, with blocks and without (``Machine(blocks=False)`
 the interpreter alone), and everything is compared: the reason it stopped, the
 half-cycles, the instruction count, all of memory, the registers, the instants of
 every interrupt taken and of every I/O a device saw.  The programs are seeded random
-mixtures of every instruction a block translates (and some it does not), with
+mixtures of every instruction a block translates (and some it does not; in
+single and double precision on the H316), with
 indexed and indirect operands (pointers with further flags too), skips, CAS, IRS
 counters, subroutines, self-modifying code (IRS on an instruction word, stores into
 another block), interrupts at random instants and the run's limit falling anywhere;
@@ -108,6 +109,9 @@ def straight(rng, n, full):
             c = rng.randrange(CONSTS, CONSTS + 8)
             out += [LDX | c, STX | rng.randrange(DATA, DATA + 0o60)] if full else \
                 [LDA | c, STA | 0]
+        elif k < 0.88 and full:                                   # DBL, DLD/DAD/DSB/DST, SGL
+            out += ([0o000007] + [rng.choice([LDA, ADD, SUB, STA]) | operand(rng)
+                                  for _ in range(rng.randrange(1, 5))] + [0o000005])
         elif k < 0.9:
             out += [0o070000 | 1 << 6 | DEV, 0o140040]           # SKS (ends a block), CRA
         elif k < 0.93:
