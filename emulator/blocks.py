@@ -10,10 +10,11 @@ The promise is the interpreter's, exactly (tests/emulator/test_blocks.py checks 
 the same half-cycles, memory, registers, instruction count and interrupt instants.
 A block runs only if its last instruction starts before ``stop`` (the next event or
 the run's limit), so an event still falls on the instruction boundary it would
-have; anything a block does not know (an I/O instruction, HLT, ENB, a DIV, a
-pointer with a further indirect or index flag, a store into translated code, a
-counted delay or wait loop that core.py skips as a whole) ends it or leaves the
-block before that instruction, and the interpreter takes over there.
+have.  An instruction a block does not translate (I/O, HLT, ENB, DIV, DST, a
+counted delay loop or JMP * that core.py skips as a whole) is its last, run by the
+interpreter's handler for that word; a pointer with a further indirect or index
+flag leaves the block before its instruction, a store into translated code after
+it, and the interpreter takes over there.
 
 This module only writes the source (``translate``); core.py owns the block table,
 compiles the source in the closure of the register cells, and invalidates a block
@@ -279,8 +280,8 @@ def _tail(w, a, mach, out):
 def translate(start, words, classify, mach):
     """Source of the block starting at ``start`` (``words``: address -> word, enough
     of memory from ``start`` on; ``classify(w)`` says what the interpreter makes of a
-    word, see core.build), its covered addresses and the start offset of its last
-    instruction; None if fewer than two instructions can be translated."""
+    word, see core.build) and the addresses it covers (start, end); None if fewer
+    than two instructions can be translated."""
     out = _Writer(start)
     a = start
     end = None
@@ -343,4 +344,4 @@ def translate(start, words, classify, mach):
            "        return step1()",
            "    while True:"]
     src += out.lines
-    return "\n".join(src) + "\n", (start, a), last_at
+    return "\n".join(src) + "\n", (start, a)

@@ -2299,28 +2299,24 @@ def build(cfg, M, bus, clock, devtab, ic):
         # a shift is a pure function of A (A and B for the long ones) and C: the
         # results are remembered (a word's shifts see few distinct operands)
         memo = {}
+
+        def miss(k):            # k: A, B (long shifts only) and C, as the h below pack them
+            r = shifted(k >> 17, (k >> 1) & 0xFFFF, k & 1) if long_ else shifted(k >> 1, 0, k & 1)
+            if len(memo) < SHIFT_MEMO:
+                memo[k] = r
+            return r
         if long_:
             def h():
                 nonlocal A, B, C, SC
                 k = (A << 17) | (B << 1) | C
-                r = memo.get(k)
-                if r is None:
-                    r = shifted(A, B, C)
-                    if len(memo) < SHIFT_MEMO:
-                        memo[k] = r
-                A, B, C = r
+                A, B, C = memo.get(k) or miss(k)
                 SC = B & 0o77           # shifts leave B's low bits in SC (AW, schematics)
                 return cost
         else:
             def h():
                 nonlocal A, C, SC
                 k = (A << 1) | C
-                r = memo.get(k)
-                if r is None:
-                    r = shifted(A, B, C)
-                    if len(memo) < SHIFT_MEMO:
-                        memo[k] = r
-                A, _, C = r
+                A, _, C = memo.get(k) or miss(k)
                 SC = B & 0o77
                 return cost
         h.cost = cost
@@ -2662,7 +2658,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             if end > p:          # (for ever if the first keeps changing)
                 watch(i, p, min(p + 2, end))
             return None
-        src, (lo, hi), _ = r
+        src, (lo, hi) = r
         code = _compile_block(src, f"'{p:o}")
         fn = types.FunctionType(code, globals(), code.co_name, None,
                                 tuple(CELLS[n] for n in code.co_freevars))
