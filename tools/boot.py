@@ -28,15 +28,17 @@ from emulator.monitor import Monitor
 from tools.outfiles import UserError, open_stream, read_text
 
 ROOT = Path(__file__).resolve().parents[1]
-#: The whole control program, in load order: the TTY Exec (its start address is the
-#: program's), the commands, the manipulator routines, the library, the tables.  The
+#: The whole control program, in load order: the TTY Exec first (its start address is
+#: the program's), then the files in the order that needs the fewest intersector links
+#: (each file's references that cross a sector boundary cost a sector-0 link word:
+#: dap_src/README.md, "Layout and the sector-0 map"; found by trying orders).  The
 #: teletype demo stays available as dap_src/demo/hello.dap.  Package data of dap_src,
 #: so that an installed ddp116 finds it.
 DEFAULT_PROGRAM = [source(p) for p in (
-    "exec/ttyx.dap", "exec/autox.dap", "cmds/modes.dap", "cmds/grip.dap", "cmds/type.dap",
-    "cmds/move.dap", "cmds/hvar.dap", "cmds/punch.dap", "cmds/iref.dap",
-    "manip/manio.dap", "manip/hand.dap", "manip/obst.dap", "lib/arith.dap",
-    "lib/tty.dap", "tables/install.dap", "tables/grid.dap")]
+    "exec/ttyx.dap", "cmds/grip.dap", "lib/arith.dap", "lib/tty.dap", "cmds/punch.dap",
+    "cmds/move.dap", "manip/hand.dap", "exec/autox.dap", "tables/grid.dap",
+    "cmds/hvar.dap", "manip/manio.dap", "cmds/iref.dap", "cmds/type.dap",
+    "manip/obst.dap", "cmds/modes.dap", "tables/install.dap")]
 
 SOURCE_TYPES = (".dap", ".asm", ".src")
 OBJECT_TYPES = (".obj",)

@@ -4,22 +4,24 @@ control program, from manipulator_model/constants.py (the one source of truth).
     python3 -m tools.gen_tables            # rewrite dap_src/tables/install.dap
     python3 -m tools.gen_tables --check    # exit 1 if the checked-in file differs
 
-The text is ``constants.dap_table_source()`` (SCAL BIAS RATE RCNT LOLM HILM EABV
-EBLW, seven words each in buffer order) with two changes and some additions:
+The text is the part of ``constants.dap_table_source()`` the program reads (SCAL BIAS
+LOLM HILM EABV, seven words each in buffer order; the RATE, RCNT and EBLW tables
+and the floor are the model's and the tests', no DAP routine reads them) with some
+additions:
 
-* the RATE table is labelled ``RTBL`` here, because ``RATE`` is the name of the
-  Appendix III rate-simulation routine (dap_src/manip/manio.dap);
 * ``IRAT``: inverse Table 2-1 rates, seconds per inch (X Y Z) or per revolution
   (SP EP WP SR), B8 (SETMAX multiplies by it; IRTE may overwrite it);
 * the geometry in B8 inches: ``LLEN`` ``MLEN`` ``NLEN`` (L, M, N), ``HLEN``,
-  ``MX0`` ``MY0`` ``MZ0`` (origin) and ``FLRZ``
-  (the floor).  ``HLEN`` is a variable, 0 at load: the length of the object
-  held in the hand, which the TTY Exec L command stores and CIHV adds to N;
+  ``MX0`` ``MY0`` ``MZ0`` (origin).  ``HLEN`` is a variable, 0 at load: the
+  length of the object held in the hand, which the TTY Exec L command stores and
+  CIHV adds to N;
 * ``OMSP``: minus OMANIP's spacing between axis outputs in milliseconds, from
   the breaker model's 17 ms (``constants.BREAKER.spacing``).
 
 Every label is exported with SUBR and has a header line, so that the program's
-files reach them with EXT; the file is one relocatable subprogram.
+files reach them with EXT.  The tables are loaded in sector 0 at ``INSTALL_ORG``
+(ABS), where every sector reads them without an intersector link (the sector-0 map
+of dap_src/README.md); the file's relocatable part is empty.
 """
 from __future__ import annotations
 
@@ -34,17 +36,20 @@ TARGET = REPO / "dap_src" / "tables" / "install.dap"
 #: The hand position control tables (report 3.3.4.2), from manipulator_model.handopt.
 GRID_TARGET = REPO / "dap_src" / "tables" / "grid.dap"
 
+#: Where the tables load: sector 0, between the shared buffers and the work areas of
+#: the files (dap_src/README.md, the sector-0 map)
+INSTALL_ORG = 0o644
+
 TABLE_TITLES = {
     "SCAL": "SCAL PER '1000 COUNTS (B8 IN / B2 REV)",
     "BIAS": "BIAS, BUFFER COUNT AT THE AXIS ZERO",
-    "RTBL": "TABLE 2-1 RATES PER SEC (B8 IN/S, B2 REV/S)",
-    "RCNT": "TABLE 2-1 RATES, COUNTS PER SEC (B7)",
     "LOLM": "LOWEST WHOLE COUNT INSIDE THE TRAVEL",
     "HILM": "HIGHEST WHOLE COUNT INSIDE THE TRAVEL",
     "EABV": "ERROR WORD MASKS, SET POINT ABOVE POSITION",
-    "EBLW": "ERROR WORD MASKS, SET POINT BELOW POSITION",
     "IRAT": "INVERSE RATES, SEC PER IN / PER REV (B8)",
 }
+#: the tables of constants.dap_table_source() that the program reads
+LOADED_TABLES = ("SCAL", "BIAS", "LOLM", "HILM", "EABV")
 
 GEOMETRY_CARDS = (
     ("LLEN", "L", "UPPER ARM"),
@@ -54,7 +59,6 @@ GEOMETRY_CARDS = (
     ("MX0", "MX0", "ORIGIN X"),
     ("MY0", "MY0", "ORIGIN Y"),
     ("MZ0", "MZ0", "ORIGIN Z"),
-    ("FLRZ", "floor_z", "FLOOR, HZ"),
 )
 
 
@@ -98,16 +102,14 @@ def _deck(cards: list[str]) -> str:
 
 def generate() -> str:
     body = C.dap_table_source().rstrip("\n").split("\n")
-    out_body = []
+    out_body, keep = [], True
     for line in body:
-        if line.startswith("RATE "):
-            line = "RTBL" + line[4:]
-        elif line.startswith("* RATE:"):
-            line = "* RTBL:" + line[7:]
-        out_body.append(line)
-    labels = [lab for lab, _ in C.DAP_TABLES]
-    labels = ["RTBL" if lab == "RATE" else lab for lab in labels]
-    labels.append("IRAT")
+        label = line[2:].split(":")[0] if line.startswith("* ") else None
+        if label in dict(C.DAP_TABLES):
+            keep = label in LOADED_TABLES
+        if keep:
+            out_body.append(line)
+    labels = list(LOADED_TABLES) + ["IRAT"]
     geo = geometry_words()
     cards = [
         "* INSTALL  -  MANIPULATOR INSTALLATION TABLES (APPENDIX I)",
@@ -126,7 +128,8 @@ def generate() -> str:
     cards.append("*")
     for lab in labels + [g[0] for g in GEOMETRY_CARDS] + ["OMSP"]:
         cards.append(_card("", "SUBR", lab))
-    cards.append(_card("", "REL", ""))
+    cards.append(_card("", "ABS", "", "LOADED IN SECTOR 0 (THE README'S MAP)"))
+    cards.append(_card("", "ORG", f"'{INSTALL_ORG:o}"))
     cards += out_body
     cards.append("* IRAT: " + TABLE_TITLES["IRAT"])
     for a, w in zip(C.AXIS_TABLE, inverse_rate_words()):
@@ -141,6 +144,8 @@ def generate() -> str:
                            f"{C.from_word(w, C.LINEAR):g} IN"))
     cards.append("* OMANIP SPACING (THE 15 A BREAKER)")
     cards.append(_card("OMSP", "DEC", str(-spacing_ms()), f"{spacing_ms()} MSEC"))
+    cards.append(_card("", "REL", "", "NO RELOCATABLE PART: THE NEXT FILE LOADS"))
+    cards.append(_card("", "ORG", "0", "WHERE THIS ONE WOULD"))
     return _deck(cards)
 
 

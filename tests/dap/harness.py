@@ -156,8 +156,9 @@ class Session:
     def load(self, prog: Program) -> None:
         mem = self.machine.memory
         for a, w in prog.image.words.items():
-            if self._loaded_lib and a < prog.base and a >= 0o1000:
-                continue             # library words: keep their state (flags, buffers)
+            if self._loaded_lib and a < prog.base and a not in prog.image.links:
+                continue             # library words, the tables in sector 0 too: keep
+                #                      their state (flags, buffers); links follow the driver
             mem[a] = w
         self._loaded_lib = True
 

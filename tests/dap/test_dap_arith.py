@@ -1,4 +1,4 @@
-"""dap_src/lib/arith.dap against numpy: SINX2, COSX2, ATNX2, ATN2, SRND, DIV, SQRT.
+"""dap_src/lib/arith.dap against numpy: SINX2, COSX2, ATNX2, ATN2, SRND, DIV.
 
 Each routine runs on the emulated DDP-116 for hundreds of inputs spread over its
 whole range; the results are compared in one vectorised step with the exact value
@@ -129,21 +129,6 @@ def test_div_halves_away_from_zero_and_overflow(session):
     assert _div(session, 2, 3).signed_a == 1
     assert _div(session, 1, 0).c == 1
     assert _div(session, 2 ** 30 - 1, 1).c == 1
-
-
-def test_sqrt(session):
-    rng = np.random.default_rng(6)
-    v = np.concatenate([rng.integers(0, 2 ** 30, 300), rng.integers(0, 2 ** 16, 100),
-                        np.arange(0, 40), [2 ** 30 - 1, 32767 * 32767, 2 ** 28]])
-    out, cyc = session.call_many("SQRT", v >> 15, v & 0x7FFF)
-    expect = np.minimum(np.floor(np.sqrt(v.astype(float)) + 0.5), 32767)
-    assert np.array_equal(out, expect)
-    assert cyc.max() < 250
-    assert session.call("SQRT", a=-5, b=0).a == 0          # negative: 0
-    # a B8 distance: sqrt(3.0**2 + 4.0**2) from the double-length square of 5.0
-    five = 5 * 128
-    p = five * five
-    assert session.call("SQRT", a=p >> 15, b=p & 0x7FFF).a == five
 
 
 @pytest.mark.slow

@@ -46,11 +46,57 @@ def test_assembles_clean_for_the_ddp116(rel):
     assert not any(w for w in r.words if w.value is None)
 
 
+def sector0_areas(rel):
+    """The sector-0 words a source reserves without loading them: COMN below a SETC
+    under '1000, and BSS after an ABS ORG under '1000.  [(first, end, label)]."""
+    areas, common, loc, absolute = [], None, None, False
+    for line in (harness.DAP_SRC / rel).read_text().split("\n"):
+        if line.startswith("*") or len(line) < 6:
+            continue
+        label, op = line[:4].strip(), line[5:10].strip()
+        operand = line[11:].split(" ")[0] if len(line) > 11 else ""
+        number = (lambda v: int(v[1:], 8) if v.startswith("'") else int(v))
+        if op == "SETC":
+            common = number(operand)
+        elif op == "COMN" and common is not None and common <= 0o1000:
+            common -= number(operand)
+            areas.append((common, common + number(operand), label))
+        elif op in ("ABS", "REL"):
+            absolute, loc = op == "ABS", None
+        elif op == "ORG" and absolute:
+            loc = number(operand)
+        elif op == "BSS" and absolute and loc is not None and loc < 0o1000:
+            areas.append((loc, loc + number(operand), label))
+            loc += number(operand)
+    return areas
+
+
+def test_sector0_work_areas_are_disjoint_and_above_the_links():
+    # the sector-0 map of dap_src/README.md: the link table grows up from '100, the
+    # work areas (never loaded, so the loader cannot see them) lie above it
+    from emulator.machine import Machine
+    from tools.boot import DEFAULT_PROGRAM, assemble_sources
+    image, labels = assemble_sources(list(DEFAULT_PROGRAM), Machine("ddp116"))
+    words = {}
+    for path in DEFAULT_PROGRAM:
+        rel = path.resolve().relative_to(harness.DAP_SRC.resolve()).as_posix()
+        symbols = harness.assemble_file(rel).symbols
+        for first, end, label in sector0_areas(rel):
+            assert symbols[label].value == first, (rel, label)
+            for a in range(first, end):
+                assert a not in words, f"{rel} {label}: '{a:o} is also {words[a]}"
+                words[a] = f"{rel} {label}"
+    assert words, "no sector-0 work area found"
+    assert image.link_next <= min(words), (
+        f"the link table reaches '{image.link_next:o}, the work area starts at '{min(words):o}")
+    assert max(words) < 0o1000
+    assert not set(words) & set(image.words)
+
+
 @pytest.mark.xfail(strict=True, reason=(
-    "5,657 words linked (308 of them sector-0 links): hand position control (G, F, "
-    "obstacles: 4,968 without the automatic mode) and the automatic mode (P R Q N: "
-    "+686) together exceed the report's 5,000; what to cut is the "
-    "lead's decision (issue 10 report).  strict: passes again only when it fits"))
+    "5,258 words linked (5,106 loaded + 152 sector-0 links; the hand files hand, obst, "
+    "hvar, grid 2,097 of them; main before the budget work 5,820 with 311 links): over "
+    "the report's 5,000.  strict: passes only when it fits"))
 def test_program_fits_the_budget():
     # the 1967 program with everything (the AUTO Exec and part 2 included) took about
     # 5,000 of the 8,192 words (Appendix III): the whole program as boot links it,

@@ -33,8 +33,8 @@ class ExecSession(Session):
 
     def __init__(self, machine, labels, **kw):
         super().__init__(machine, None, **kw)
-        self.loop = range(labels["ICH1"], labels["ICHC"])
-        self.exck = range(labels["EXCK"], labels["EXCA"])
+        self.loop = range(labels["ICH1"], labels["ILET"])      # ILET follows ICHR
+        self.exck = range(labels["EXCK"], labels["GSTP"])      # GSTP follows EXCK
         self.ret = labels["ICH2"] + 1
         self.iasr = range(labels["IASR"] + 3, labels["IASR"] + 5)   # IASR's INA loop
 

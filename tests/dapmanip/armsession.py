@@ -28,8 +28,11 @@ from gpi_device import GPI  # noqa: E402
 from gpi_device.gpi import GPI_ADDRESS  # noqa: E402
 from tools.arm import attach_arm  # noqa: E402
 
-LIBS = harness.LIBRARY + ("tables/install.dap", "manip/manio.dap", "tables/grid.dap",
-                          "manip/hand.dap", "manip/obst.dap")
+#: the library, the tables and the manipulator routines, in the order that needs the
+#: fewest intersector links (the sector-0 link table must stay below the work areas:
+#: dap_src/README.md's map)
+LIBS = ("lib/tty.dap", "tables/install.dap", "manip/hand.dap", "lib/arith.dap",
+        "manip/obst.dap", "manip/manio.dap", "tables/grid.dap")
 
 
 class MeteredPlant(ServoPlant):

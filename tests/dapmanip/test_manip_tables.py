@@ -23,11 +23,9 @@ def session():
     return ArmSession()
 
 
-@pytest.mark.parametrize("label", [lab for lab, _ in C.DAP_TABLES])
+@pytest.mark.parametrize("label", gen_tables.LOADED_TABLES)
 def test_assembled_tables_hold_the_constants(session, label):
-    words = C.dap_table_words()[label]
-    name = "RTBL" if label == "RATE" else label
-    assert session.get_signed(name, 7) == words
+    assert session.get_signed(label, 7) == C.dap_table_words()[label]
 
 
 def test_inverse_rates_are_exact_table_2_1_values(session):
@@ -45,4 +43,14 @@ def test_geometry_words(session):
     assert session.get_signed("HLEN")[0] == 0          # no object in the hand
     assert [session.get_signed(n)[0] for n in ("MX0", "MY0", "MZ0")] == [
         C.inches_to_word(v) for v in (g.MX0, g.MY0, g.MZ0)]
-    assert session.get_signed("FLRZ")[0] == C.inches_to_word(g.floor_z)
+
+
+def test_the_harness_link_table_stays_below_the_work_areas():
+    # this harness links its own subset in its own order: its links must not reach the
+    # sector-0 work areas either (dap_src/README.md's map; the loader cannot see them)
+    import armsession
+    import harness
+    from test_dap_source import FILES, sector0_areas
+    low = min(first for rel in FILES for first, _, _ in sector0_areas(rel))
+    image = harness.build(harness.driver_source("IMVR"), armsession.LIBS).image
+    assert image.link_next <= low, f"links to '{image.link_next:o}, work areas from '{low:o}"
