@@ -35,10 +35,10 @@ ROOT = Path(__file__).resolve().parents[1]
 #: teletype demo stays available as dap_src/demo/hello.dap.  Package data of dap_src,
 #: so that an installed ddp116 finds it.
 DEFAULT_PROGRAM = [source(p) for p in (
-    "exec/ttyx.dap", "cmds/grip.dap", "lib/arith.dap", "lib/tty.dap", "cmds/punch.dap",
-    "cmds/move.dap", "manip/hand.dap", "exec/autox.dap", "tables/grid.dap",
-    "cmds/hvar.dap", "manip/manio.dap", "cmds/iref.dap", "cmds/type.dap",
-    "manip/obst.dap", "cmds/modes.dap", "tables/install.dap")]
+    "exec/ttyx.dap", "cmds/punch.dap", "cmds/grip.dap", "cmds/hvar.dap",
+    "tables/grid.dap", "exec/autox.dap", "manip/manio.dap", "tables/install.dap",
+    "manip/hand.dap", "cmds/iref.dap", "cmds/type.dap", "manip/obst.dap", "lib/tty.dap",
+    "cmds/move.dap", "lib/arith.dap", "cmds/modes.dap")]
 
 SOURCE_TYPES = (".dap", ".asm", ".src")
 OBJECT_TYPES = (".obj",)

@@ -94,7 +94,7 @@ def test_sector0_work_areas_are_disjoint_and_above_the_links():
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "5,258 words linked (5,106 loaded + 152 sector-0 links; the hand files hand, obst, "
+    "5,248 words linked (5,106 loaded + 142 sector-0 links; the hand files hand, obst, "
     "hvar, grid 2,097 of them; main before the budget work 5,820 with 311 links): over "
     "the report's 5,000.  strict: passes only when it fits"))
 def test_program_fits_the_budget():
