@@ -10,6 +10,7 @@ from emulator.devices.tape import TapeImage
 from execrun import ExecRun
 from manipulator_model import constants as C
 from manipulator_model import kinematics as K
+from manipulator_model.transform import hand_direction
 from tools import tasktape as tt
 
 AXES = ("SP", "EP", "WP", "SR", "X", "Y", "Z")
@@ -106,8 +107,7 @@ def test_recorded_task_is_replayed_by_R_on_a_fresh_boot():
     before = run.state()
     run.script(["R"])                        # vector 3 along the hand
     st = run.state()
-    w, r = np.radians(before["units"]["WP"]), np.radians(before["units"]["SR"])
-    d = np.array([np.sin(w) * np.cos(r), np.sin(w) * np.sin(r), -np.cos(w)])
+    d = hand_direction(before["units"]["WP"], before["units"]["SR"])
     moved = np.array([st["hand"][k] - before["hand"][k] for k in ("HX", "HY", "HZ")])
     assert np.linalg.norm(moved - 3 * d) < 0.1
     t0 = run.seconds

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from manipulator_model import constants as C
+from manipulator_model.transform import hand_direction
 
 AXES = ("SP", "EP", "WP", "SR", "X", "Y", "Z")
 COUNT = np.array([a.scal_units / 512 for a in C.AXIS_TABLE])
@@ -73,8 +74,7 @@ def test_V_moves_the_hand_along_the_hand_vector_in_a_straight_line(exe):
     exe.script(["M A S 30 W 60 R 45 T"])
     st0 = exe.state()
     h0 = hand(st0)
-    w, r = np.radians(st0["units"]["WP"]), np.radians(st0["units"]["SR"])
-    d = np.array([np.sin(w) * np.cos(r), np.sin(w) * np.sin(r), -np.cos(w)])
+    d = hand_direction(st0["units"]["WP"], st0["units"]["SR"])
     exe.keys("V 7.5\r")
     path = []
     exe.run_for(1.0)
@@ -99,8 +99,7 @@ def test_V_goes_as_fast_as_the_slowest_axis_allows(exe):
     exe.script(["M A W 45 R 30 T"])
     st0 = exe.state()
     h0 = hand(st0)
-    w, r = np.radians(st0["units"]["WP"]), np.radians(st0["units"]["SR"])
-    d = np.array([np.sin(w) * np.cos(r), np.sin(w) * np.sin(r), -np.cos(w)])
+    d = hand_direction(st0["units"]["WP"], st0["units"]["SR"])
     t_axis = max(abs(12 * d[i]) / C.AXIS_BY_NAME[a].rate for i, a in enumerate("XYZ"))
     exe.script(["V"])
     t0 = exe.seconds
