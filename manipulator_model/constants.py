@@ -286,10 +286,12 @@ RATE_COUNTS_FORMAT = FixedFormat("counts/s", 7, 8, "counts/s")
 # Null detector dead zone and amplifier dead band, in counts of (filtered) error.
 # The dead zone is wider than half a count, so for every potentiometer position at
 # least one buffer value shows "no error" (the hardware A/D and SAD can terminate);
-# the amplifier dead band is a little narrower, so a settled servo always shows no
-# error.  See docs/hardware.md.
+# the amplifier's is the report's "small dead-band" around a zero signal (2.4.1
+# item 2: the stiction bias is deleted only there), a twelfth of it: the servo
+# creeps on after its null lines clear and stops within a twentieth of a count.
+# See docs/hardware.md.
 NULL_DEAD_ZONE = 0.6
-AMP_DEAD_BAND = 0.5
+AMP_DEAD_BAND = 0.05
 #: Proportional band of the servo, expressed as a time: the amplifier saturates when
 #: the filtered error exceeds rate_counts * SERVO_PROP_TIME counts, so every axis has
 #: the same loop gain 1/SERVO_PROP_TIME.

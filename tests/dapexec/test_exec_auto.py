@@ -2,7 +2,7 @@
 and Q (REDRPT) on the high-speed reader, in the block format of docs/tape.md, which
 tools/tasktape.py implements for the host.  Positions are read from the plant:
 within 1.5 counts of the block's values (FBUF rounds to the nearest count, the servo
-stops inside its half-count dead band)."""
+within the null detector's 0.6 count when a block ends)."""
 import numpy as np
 import pytest
 

@@ -3,8 +3,8 @@ plant and manipulator_model.kinematics; a key or sense switch 4 during a motion
 stops the arm and returns to the Exec.  Tolerances: one count of the axis for a
 commanded position where the buffer value is nearly exact (X 10.5 is 61.09
 counts), else 1.5 counts: FBUF truncates towards zero (up to one count, A.2 as
-kinematics.fmv_to_mpb) and the servo stops inside its 0.5-count dead band; hand
-distances to 0.25 in."""
+kinematics.fmv_to_mpb) and the servo within the null detector's 0.6 count when
+a command ends; hand distances to 0.25 in."""
 import re
 
 import numpy as np

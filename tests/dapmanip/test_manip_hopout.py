@@ -15,20 +15,6 @@ START = [30.0, 60.0, 90.0, 0.0, 20.0, 0.0, 0.0]
 INCREMENTS = [(-30, 0), (-40, 0), (-50, 0), (0, 20), (0, 30), (0, 40), (0, 50)]
 
 
-def hand_error_bound(fmv_units):
-    """What the 10-bit buffers allow: FBUF rounds each axis to the nearest count
-    and the servo stops within the null detector's dead zone (0.6 count), so each
-    axis may be 1.1 counts off; the bound is the sum of what that does to the
-    hand position (numerical Jacobian)."""
-    bound = 0.0
-    base = K.forward(fmv_units)[:3]
-    for a in C.AXIS_TABLE:
-        d = np.zeros(7)
-        d[a.index] = 1.1 / a.counts_per_unit
-        bound += np.linalg.norm(K.forward(fmv_units + d)[:3] - base)
-    return bound
-
-
 @pytest.mark.slow
 @pytest.mark.parametrize("dx,dz", INCREMENTS)
 def test_hopout_reaches_the_goal_faster_than_with_sp_ep_held(dx, dz):
@@ -45,23 +31,29 @@ def test_hopout_reaches_the_goal_faster_than_with_sp_ep_held(dx, dz):
     fmv = mv_units(s.get_signed("FMV", 7))
     # the program's solution is the goal (equation 3), to its word resolution
     assert np.max(np.abs(K.forward(fmv)[:3] - goal[:3])) < 0.05
-    # the arm, read from the plant (its potentiometers), is there.  Where the error
-    # comes from: the program's solution (above, word resolution), FBUF's rounding
-    # to whole counts (half a count an axis), the servo stopping inside the null
-    # detector's dead zone (0.6 count an axis); one count of SR, X, Y or EP moves
-    # the hand more than 0.1 in (docs/hardware.md), so 0.1 in cannot be promised
+    # FBUF's whole counts: each axis within half a count of the solution
     buffers = np.array(s.gpi.logic.buffers, dtype=float)
     assert np.max(np.abs(buffers - K.units_to_counts(fmv))) <= 0.5 + 1e-6
-    assert np.max(np.abs(buffers - np.array(s.plant.pot_counts()))) <= 0.6
-    hand = K.forward_counts(s.plant.pot_counts())
+    # ETST's arrival: every axis inside the null detector's dead zone; then the
+    # servo creeps on into the amplifier's dead band and the arm comes to rest
+    assert np.max(np.abs(buffers - np.array(s.plant.pot_counts()))) <= C.NULL_DEAD_ZONE
+    s.idle(1.0)
+    assert s.plant.at_rest
+    pots = np.array(s.plant.pot_counts())
+    assert np.max(np.abs(buffers - pots)) < C.AMP_DEAD_BAND
+    # the hand, read from the plant (its potentiometers), is at FHV within the
+    # claimed 0.1 in and 1 degree (measured 0.007-0.091 in, nearly all FBUF's rounding:
+    # docs/hardware.md, "How close the hand gets")
+    hand = K.forward_counts(pots)
     err = np.linalg.norm(hand[:3] - goal[:3])
-    assert err <= hand_error_bound(fmv), err
+    assert err < 0.1, err
     assert abs(hand[3] - goal[3]) < 1.0 and abs(hand[4] - goal[4]) < 1.0
     tmax = C.word_to_seconds(s.get_signed("TMAX")[0])
     held = H.held_time(mv_units(s.get_signed("IMV", 7)), goal)
     print(f"dHX {dx:+d} dHZ {dz:+d}: optimised {tmax:.2f} s, SP EP held "
           f"{'out of the working area' if held is None else f'{held:.2f} s'}, "
-          f"hand {err:.3f} in from the goal")
+          f"hand {err:.3f} in from the goal (FBUF's counts "
+          f"{np.linalg.norm(K.forward_counts(buffers)[:3] - goal[:3]):.3f} in)")
     assert held is None or tmax <= held + 1 / 128
 
 

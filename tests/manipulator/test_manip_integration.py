@@ -70,9 +70,11 @@ def arrival(samples, axis):
 def test_one_long_move_transit_and_final_approach():
     ev = [(0, "set_computer_control", (True,)),
           (100_337, "set_buffer", (3, REST[3] + 40))]      # SR, 40 counts, ~1.2 s
-    test, ref, a, b = compare(ev, 1_500_000)
+    test, ref, a, b = compare(ev, 2_200_000)
     assert abs(arrival(a, 3) - arrival(b, 3)) <= 1        # ms
-    assert ref.pot_counts()[3] == pytest.approx(REST[3] + 40, abs=C.NULL_DEAD_ZONE)
+    # then the creep into the amplifier's dead band, to rest
+    assert ref.at_rest and test.at_rest
+    assert 0.0 < REST[3] + 40 - ref.pot_counts()[3] < C.AMP_DEAD_BAND
 
 
 def test_seven_started_17_ms_apart_currents():

@@ -35,6 +35,26 @@ def test_axis_reaches_set_point_in_rate_time(name, step):
     assert abs(p.pot_counts()[a.index] - target) < C.NULL_DEAD_ZONE
 
 
+@pytest.mark.parametrize("name,step", [("SP", -37), ("EP", 5), ("WP", 1), ("SR", 90),
+                                       ("X", -3), ("Y", 12), ("Z", -1)])
+def test_settled_servo_stops_inside_the_amplifier_dead_band(name, step):
+    """Report 2.4.1 item 2: the stiction bias is deleted only when the signal is
+    (nearly) zero, so the axis creeps on after its null lines clear and comes to
+    rest short of the set point by less than the small AMP_DEAD_BAND, within a
+    second of the null lines clearing."""
+    a = C.AXIS_BY_NAME[name]
+    p = cc_plant()
+    target = C.REST_COUNTS[a.index] + step
+    p.set_buffer(a.index, target, 0.0)
+    t_null = settle_time(p, a.index, target, 0.0, abs(step) / a.rate_counts + 1.0)
+    assert t_null is not None
+    t_rest = run_until(p, lambda q: q.at_rest, t_null + 1.0)
+    assert t_rest is not None
+    short = (target - p.pot_counts()[a.index]) * (1 if step > 0 else -1)
+    assert 0.0 < short < C.AMP_DEAD_BAND
+    assert p.null_lines()[a.index] == (False, False)
+
+
 @pytest.mark.parametrize("name", C.AXES)
 def test_full_speed_is_table_2_1_rate(name):
     a = C.AXIS_BY_NAME[name]
