@@ -228,6 +228,32 @@ def _only_trailer(tape) -> bool:
 TRAILER_FRAMES = bytes((0o000, 0o223, 0o377))
 
 
+#: the run's stop reason when the reader stopped with only the trailer left
+READER_DONE = "reader stopped at the trailer"
+
+
+def _run_until_reader_done(machine: Machine, limit: int) -> str:
+    """Run to ``limit``, a halt, or the first instruction boundary after an OCP that
+    stops the reader with only the trailer left (one run, not slices: the stop is
+    the reader's to report)."""
+    ptr, cpu = machine.ptr, machine.cpu
+    own = ptr.__dict__.get("ocp")          # an OCP already watched by someone else
+    inner = ptr.ocp
+
+    def ocp(fn, dev):
+        inner(fn, dev)
+        if not ptr.moving and _only_trailer(ptr.tape):
+            cpu.request_stop(READER_DONE)
+    ptr.ocp = ocp
+    try:
+        return cpu.run(limit)
+    finally:
+        if own is None:
+            del ptr.ocp
+        else:
+            ptr.ocp = own
+
+
 def boot_tape(machine: Machine, tape: bytes, name: str = "boot tape") -> bool:
     """Key-in loader at '1, tape in the high-speed reader, START.  Returns False when
     the loader halted at the end (then master clear), True when the tape started its
@@ -254,20 +280,14 @@ def boot_tape(machine: Machine, tape: bytes, name: str = "boot tape") -> bool:
     # the reader's time for the whole tape, and a margin for the loader's own work
     seconds = len(tape) / ptr.rate + 10.0
     limit = machine.cpu.cycles + machine.clock.us(seconds * 1e6)
-    step = machine.clock.us(1000.0)
-    reason = ""
-    while machine.cpu.cycles < limit:
-        reason = machine.cpu.run(min(limit, machine.cpu.cycles + step))
-        if reason not in ("limit", ""):
-            break
-        if not ptr.moving and _only_trailer(ptr.tape):
-            # the reader stopped with nothing but end codes and trailer left: a loader
-            # halts within a few instructions, a tape that starts its program does not
-            reason = machine.cpu.step(SETTLE_INSTRUCTIONS)
-            if reason != "HLT":
-                ptr.mount(None)
-                return True
-            break
+    reason = _run_until_reader_done(machine, limit)
+    if reason == READER_DONE:
+        # the reader stopped with nothing but end codes and trailer left: a loader
+        # halts within a few instructions, a tape that starts its program does not
+        reason = machine.cpu.step(SETTLE_INSTRUCTIONS)
+        if reason != "HLT":
+            ptr.mount(None)
+            return True
     cpu = machine.cpu
     if reason != "HLT":
         raise BootError(f"{name}: loading did not finish ({reason or 'still running'}) "
