@@ -252,9 +252,8 @@ def dap_grid_words() -> dict[str, list[int]]:
         "LCOS": [lin(g.L * math.cos(math.radians(a))) for a in GRID_SP],
         "MSIN": [lin(g.M * math.sin(math.radians(a))) for a in GRID_EP],
         "MCOS": [lin(g.M * math.cos(math.radians(a))) for a in GRID_EP],
-        "CTAB": [pack_constraint(e) - (0x10000 if pack_constraint(e) & 0x8000 else 0)
-                 for i in range(CTAB_ROWS) for e in CONSTRAINTS[i * N_EP:(i + 1) * N_EP]
-                 if e is not None],
+        "CTAB": [_signed(e) for e in CONSTRAINT_COLUMNS[0]],
+        "CTED": [None if e is None else _signed(e) for e in CONSTRAINT_COLUMNS[1]],
         "GCTO": SP_OFFSET - CTAB_HALF_WIDTH,
         "GCTH": SP_OFFSET + CTAB_HALF_WIDTH,
         "SRLO": C.degrees_to_word(BOUNDS[6]),
@@ -265,20 +264,6 @@ def dap_grid_words() -> dict[str, list[int]]:
         assert lo == -hi, "the program's boundary test assumes travel symmetric about 0"
         words[lab] = C.inches_to_word(hi)
     return words
-
-
-def mirrored(entry):
-    """The entry of (-SP, -EP): the arm's plane seen from the other side, so the
-    WP limits change sign and swap (None stays None)."""
-    return None if entry is None else (-entry[1], -entry[0])
-
-
-#: The DAP program loads the rows SP <= 0 only (GRID reads row i > CTAB_ROWS - 1 as
-#: row N_SP - 1 - i backwards, with -FWP): the table is symmetric about SP = EP = 0
-#: (the platform, the hoist, the relative angles and WP's travel are).
-CTAB_ROWS = N_SP - N_SP // 2
-assert all(CONSTRAINTS[-1 - k] == mirrored(e) for k, e in enumerate(CONSTRAINTS)), \
-    "the constraint table is not symmetric about SP = EP = 0: GRID cannot mirror it"
 
 
 def _half_width() -> int:
@@ -296,6 +281,39 @@ def _half_width() -> int:
 #: Index of the first SP grid angle in GANG (the EP grid, which contains SP's).
 SP_OFFSET = GRID_EP.index(GRID_SP[0])
 CTAB_HALF_WIDTH = _half_width()
+
+
+def band_ends(i: int) -> tuple[int, int]:
+    """The EP indexes of row i's band ends, |EP - SP| = the half width (either may
+    lie outside 0 .. N_EP - 1, where the row is cut by EP's travel)."""
+    return i + SP_OFFSET - CTAB_HALF_WIDTH, i + SP_OFFSET + CTAB_HALF_WIDTH
+
+
+def _constraint_columns():
+    """The table by EP alone: inside the band every row has the same entry for an
+    EP (the relative angles and WP's travel decide it), and at the band's ends,
+    where the elbow is folded to its limit and the platform narrows WP, every row
+    has another one.  So the DAP program loads two columns of N_EP entries, CTAB
+    inside and CTED at the ends (None where no row reads it), not N_SP x N_EP."""
+    inner, ends = [None] * N_EP, [None] * N_EP
+    for k, e in enumerate(CONSTRAINTS):
+        i, j = divmod(k, N_EP)
+        if e is not None:
+            column = ends if j in band_ends(i) else inner
+            assert column[j] in (None, e), \
+                "the constraint table is not one entry per EP inside its band and " \
+                "one at its ends: GRID cannot read it by columns"
+            column[j] = e
+    return inner, ends
+
+
+def _signed(entry) -> int:
+    w = pack_constraint(entry)
+    return w - 0x10000 if w & 0x8000 else w
+
+
+#: (CTAB, CTED): the entries inside the band and at its ends, per EP index
+CONSTRAINT_COLUMNS = _constraint_columns()
 
 
 # ---- obstacles (3.3.4.3) -----------------------------------------------------------

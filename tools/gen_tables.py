@@ -164,15 +164,17 @@ GRID_TITLES = (
     ("ZRCH", "ABS(MZ) AT MOST ZRCH"),
     ("SRLO", "SR'S TRAVEL FROM SRLO (B2 REV), FOR FSRT"),
     ("SRHI", "TO SRHI"),
-    ("CTAB", "PIVOT CONSTRAINTS, SP OUTER, EP INNER: HIGH BYTE = LOWEST"),
-    ("", "WP, LOW BYTE = HIGHEST WP + 128, UNITS OF 1/128 REV; 0 = THE"),
-    ("", "ZERO FLAG, NO WP ALLOWED (DOCS/HARDWARE.MD, DERIVATION).  ONLY"),
-    ("", "THE ROWS SP <= 0: THE TABLE IS SYMMETRIC ABOUT SP = EP = 0, SO"),
-    ("", "GRID READS (SP, EP) > 0 AS (-SP, -EP) WITH -WP; AND OF EACH ROW"),
-    ("", "(SP INDEX I) ONLY THE EP INDEXES I+GCTO..I+GCTH: THE OTHERS"),
-    ("", "ARE THE ZERO FLAG (LIMBS CLOSER THAN 45 DEG)"),
-    ("GCTO", "FIRST EP INDEX OF ROW I IN CTAB, MINUS I"),
-    ("GCTH", "LAST EP INDEX OF ROW I IN CTAB, MINUS I"),
+    ("CTAB", "PIVOT CONSTRAINTS BY EP (-180..180 BY 15) INSIDE THE BAND:"),
+    ("", "HIGH BYTE = LOWEST WP, LOW BYTE = HIGHEST WP + 128, UNITS OF"),
+    ("", "1/128 REV (DOCS/HARDWARE.MD, DERIVATION).  THE ROW OF SP INDEX"),
+    ("", "I IS THE BAND OF EP INDEXES I+GCTO..I+GCTH; OUTSIDE IT THE ZERO"),
+    ("", "FLAG (LIMBS CLOSER THAN 45 DEG), INSIDE IT THE SAME ENTRY FOR"),
+    ("", "AN EP IN EVERY ROW"),
+    ("CTED", "THE ENTRY AT THE BAND'S ENDS (THE ELBOW FOLDED TO ITS LIMIT,"),
+    ("", "WHERE THE PLATFORM NARROWS WP), BY EP; WORDS NO ROW READS HOLD"),
+    ("", "THE ONE-WORD TABLES BELOW"),
+    ("GCTO", "THE BAND'S FIRST EP INDEX IN ROW I, MINUS I"),
+    ("GCTH", "THE BAND'S LAST EP INDEX IN ROW I, MINUS I"),
     ("GNSP", "NUMBER OF SP GRID ANGLES"),
     ("GNEP", "NUMBER OF EP GRID ANGLES"),
     ("OBSM", "OBSTACLE MARGIN, B8 IN (EFFECTIVE BOUNDS, 3.3.4.3.1)"),
@@ -193,7 +195,7 @@ def generate_grid() -> str:
     cards += [f"* {lab + ' - ' if lab else '       '}{title}" for lab, title in GRID_TITLES]
     cards.append("*")
     for lab in ("GANG", "SPAN", "LSIN", "LCOS", "MSIN", "MCOS", "XRCH", "YRCH", "ZRCH",
-                "SRLO", "SRHI", "CTAB", "GCTO", "GCTH",
+                "SRLO", "SRHI", "CTAB", "CTED", "GCTO", "GCTH",
                 "GNSP", "GNEP", "OBSM"):
         cards.append(_card("", "SUBR", lab))
     cards.append(_card("", "REL", ""))
@@ -225,22 +227,29 @@ def generate_grid() -> str:
         for k, (a, w) in enumerate(zip(angles, words[lab])):
             name = lab if k == 0 else (inner if inner and k == H.SP_OFFSET else "")
             dec(name, w, C.LINEAR, f"{a:g} DEG")
-    for lab, text in (("XRCH", "X"), ("YRCH", "Y"), ("ZRCH", "Z")):
-        dec(lab, words[lab], C.LINEAR, f"ABS({text}) REACHABLE")
-    for lab in ("SRLO", "SRHI"):
-        dec(lab, words[lab], C.ANGLE, f"{C.word_to_degrees(words[lab]):.3f} DEG")
-    stored = [(k, e) for k, e in enumerate(H.CONSTRAINTS[:H.CTAB_ROWS * H.N_EP])
-              if e is not None]
-    assert len(stored) == len(words["CTAB"])
-    for n, ((k, e), w) in enumerate(zip(stored, words["CTAB"])):
-        sp, ep = H.GRID_SP[k // H.N_EP], H.GRID_EP[k % H.N_EP]
-        cards.append(_card("CTAB" if n == 0 else "", "OCT", f"{C.to_pattern(w):o}",
-                           f"SP {sp:g} EP {ep:g} WP {e[0]}..{e[1]}"))
-    cards.append(_card("GCTO", "DEC", str(words["GCTO"]), "GRID STEPS"))
-    cards.append(_card("GCTH", "DEC", str(words["GCTH"]), "GRID STEPS"))
-    cards.append(_card("GNSP", "DEC", str(H.N_SP), "SP ANGLES"))
-    cards.append(_card("GNEP", "DEC", str(H.N_EP), "EP ANGLES"))
-    dec("OBSM", C.inches_to_word(C.OBSTACLE_MARGIN), C.LINEAR, "IN")
+    # the one-word tables, in order: the first ones in the CTED words no row reads
+    singles = [(lab, "DEC", C.dap_dec_operand(words[lab], C.LINEAR), f"ABS({lab[0]}) REACHABLE")
+               for lab in ("XRCH", "YRCH", "ZRCH")]
+    singles += [(lab, "DEC", C.dap_dec_operand(words[lab], C.ANGLE),
+                 f"{C.word_to_degrees(words[lab]):.3f} DEG") for lab in ("SRLO", "SRHI")]
+    singles += [("GCTO", "DEC", str(words["GCTO"]), "GRID STEPS"),
+                ("GCTH", "DEC", str(words["GCTH"]), "GRID STEPS"),
+                ("GNSP", "DEC", str(H.N_SP), "SP ANGLES"),
+                ("GNEP", "DEC", str(H.N_EP), "EP ANGLES"),
+                ("OBSM", "DEC", C.dap_dec_operand(C.inches_to_word(C.OBSTACLE_MARGIN),
+                                                  C.LINEAR), "IN")]
+    inner, ends = H.CONSTRAINT_COLUMNS
+    for lab, column in (("CTAB", inner), ("CTED", ends)):
+        for j, (ep, e) in enumerate(zip(H.GRID_EP, column)):
+            name = lab if j == 0 else ""
+            if e is None:
+                single = singles.pop(0)
+                assert not name, "CTED's first word is read"
+                cards.append(_card(*single))
+            else:
+                cards.append(_card(name, "OCT", f"{C.to_pattern(H._signed(e)):o}",
+                                   f"EP {ep:g} WP {e[0]}..{e[1]}"))
+    cards += [_card(*single) for single in singles]
     return _deck(cards)
 
 

@@ -94,8 +94,8 @@ def test_sector0_work_areas_are_disjoint_and_above_the_links():
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "5,248 words linked (5,106 loaded + 142 sector-0 links; the hand files hand, obst, "
-    "hvar, grid 2,097 of them; main before the budget work 5,820 with 311 links): over "
+    "5,124 words linked (4,975 loaded + 149 sector-0 links; the hand files hand, obst, "
+    "hvar, grid 1,966 of them; main before the budget work 5,820 with 311 links): over "
     "the report's 5,000.  strict: passes only when it fits"))
 def test_program_fits_the_budget():
     # the 1967 program with everything (the AUTO Exec and part 2 included) took about

@@ -31,8 +31,8 @@ from tools.arm import attach_arm  # noqa: E402
 #: the library, the tables and the manipulator routines, in the order that needs the
 #: fewest intersector links (the sector-0 link table must stay below the work areas:
 #: dap_src/README.md's map)
-LIBS = ("lib/tty.dap", "tables/install.dap", "manip/hand.dap", "lib/arith.dap",
-        "manip/obst.dap", "manip/manio.dap", "tables/grid.dap")
+LIBS = ("tables/install.dap", "manip/obst.dap", "manip/hand.dap", "lib/tty.dap",
+        "lib/arith.dap", "manip/manio.dap", "tables/grid.dap")
 
 
 class MeteredPlant(ServoPlant):

@@ -66,8 +66,10 @@ def test_checked_in_grid_tables_equal_the_generator():
 
 def test_assembled_grid_tables_hold_the_model_words(session):
     words = H.dap_grid_words()
-    for label in ("GANG", "LSIN", "LCOS", "MSIN", "MCOS", "CTAB"):
-        assert session.get_signed(label, len(words[label])) == words[label], label
+    for label in ("GANG", "LSIN", "LCOS", "MSIN", "MCOS", "CTAB", "CTED"):
+        got = session.get_signed(label, len(words[label]))
+        assert [g for g, w in zip(got, words[label]) if w is not None] == [
+            w for w in words[label] if w is not None], label
     for label in ("XRCH", "YRCH", "ZRCH", "SRLO", "SRHI"):
         assert session.get_signed(label)[0] == words[label], label
     assert session.get_signed("SPAN", 15) == words["GANG"][H.SP_OFFSET:H.SP_OFFSET + 15]
