@@ -39,6 +39,7 @@ from pathlib import Path
 
 from assembler.assemble import assemble
 from assembler.linker import link
+from assembler.objtape_read import read_object_tape
 from emulator.machine import Machine
 
 REPO = Path(__file__).resolve().parents[2]
@@ -80,6 +81,12 @@ def assemble_file(relpath: str):
     return r
 
 
+@functools.lru_cache(maxsize=None)
+def library_tape(relpath: str):
+    """The object tape of one dap_src file, read once (the linker only reads it)."""
+    return read_object_tape(assemble_file(relpath).object)
+
+
 def driver_source(entry: str, args=(), data=()) -> str:
     lines = ["* TEST DRIVER", card("", "REL"), card("CALL", "CALL", entry)]
     lines += [_split(a) for a in args]
@@ -100,6 +107,15 @@ class Program:
     def addr(self, label: str) -> int:
         return self.symbols[label]
 
+    @functools.cached_property
+    def own_words(self) -> tuple:
+        """(address, word) of the driver and the sector-0 links: what a load puts in
+        once the library is in memory (the library's words, tables in sector 0 too,
+        keep their state: flags, buffers; the links follow the driver)."""
+        links = self.image.links
+        return tuple((a, w) for a, w in self.image.words.items()
+                     if a >= self.base or a in links)
+
 
 @functools.lru_cache(maxsize=None)
 def build(driver: str, libs: tuple = LIBRARY) -> Program:
@@ -107,12 +123,19 @@ def build(driver: str, libs: tuple = LIBRARY) -> Program:
     d = assemble([("driver.dap", driver)], machine="ddp116")
     if not d.ok:
         raise DapError("driver: " + "; ".join(str(x) for x in d.diagnostics))
-    objs = [assemble_file(p).object for p in libs] + [d.object]
+    objs = [library_tape(p) for p in libs] + [d.object]
     img = link(objs, origin=0o1000)
     base = img.subprograms[-1].base
     syms = {name: base + s.value for name, s in d.symbols.items()
             if s.kind == "label" and s.rel and s.defined}
     return Program(img, base, syms, syms["DHLT"], syms["CALL"])
+
+
+@functools.lru_cache(maxsize=None)
+def program(entry: str, args: tuple, data: tuple, libs: tuple) -> Program:
+    """The driver calling ``entry`` (``args``, ``data``: driver lines) linked behind
+    ``libs``."""
+    return build(driver_source(entry, args, data), libs)
 
 
 @dataclass
@@ -155,15 +178,12 @@ class Session:
 
     def load(self, prog: Program) -> None:
         mem = self.machine.memory
-        for a, w in prog.image.words.items():
-            if self._loaded_lib and a < prog.base and a not in prog.image.links:
-                continue             # library words, the tables in sector 0 too: keep
-                #                      their state (flags, buffers); links follow the driver
+        for a, w in prog.own_words if self._loaded_lib else prog.image.words.items():
             mem[a] = w
         self._loaded_lib = True
 
     def program(self, entry: str, args=(), data=()) -> Program:
-        return build(driver_source(entry, tuple(args), tuple(data)), self.libs)
+        return program(entry, tuple(args), tuple(data), self.libs)
 
     def call(self, entry: str, a: int = 0, b: int = 0, c: int = 0, x: int | None = None,
              args=(), data=(), keys: str | bytes | None = None, limit_s: float = 1.0,

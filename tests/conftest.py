@@ -1,0 +1,36 @@
+"""Session-wide fixtures of the whole suite."""
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+import pytest
+
+import tools.boot
+
+
+def _memo(real):
+    """``build_image`` remembered by what it reads (each file's bytes, the machine
+    model, the memory size): the suite boots the same program in-process dozens of
+    times (``ddp116 boot``, ``profile``, ``plot`` through ``tools.cli.main``).  Each
+    call gets its own copy of the image, as a fresh assembly would give it; a build
+    that fails is not remembered (it raises its error each time)."""
+    images = {}
+
+    def build_image(paths, machine):
+        try:
+            key = (machine.model.name, len(machine.memory),
+                   tuple((str(p), Path(p).read_bytes()) for p in paths))
+        except OSError:
+            return real(paths, machine)
+        if key not in images:
+            images[key] = real(paths, machine)
+        return copy.deepcopy(images[key])
+    return build_image
+
+
+@pytest.fixture(scope="session", autouse=True)
+def assembled_once():
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(tools.boot, "build_image", _memo(tools.boot.build_image))
+        yield
