@@ -35,10 +35,10 @@ ROOT = Path(__file__).resolve().parents[1]
 #: teletype demo stays available as dap_src/demo/hello.dap.  Package data of dap_src,
 #: so that an installed ddp116 finds it.
 DEFAULT_PROGRAM = [source(p) for p in (
-    "exec/ttyx.dap", "cmds/punch.dap", "cmds/grip.dap", "tables/grid.dap", "manip/hand.dap",
-    "cmds/iref.dap", "exec/autox.dap", "manip/manio.dap", "tables/install.dap",
-    "cmds/type.dap", "manip/obst.dap", "lib/tty.dap", "cmds/modes.dap", "cmds/hvar.dap",
-    "lib/arith.dap", "cmds/move.dap")]
+    "exec/ttyx.dap", "cmds/move.dap", "manip/hand.dap", "cmds/iref.dap",
+    "cmds/type.dap", "cmds/punch.dap", "exec/autox.dap", "tables/install.dap",
+    "cmds/grip.dap", "manip/obst.dap", "tables/grid.dap", "cmds/hvar.dap",
+    "manip/manio.dap", "lib/tty.dap", "cmds/modes.dap", "lib/arith.dap")]
 
 SOURCE_TYPES = (".dap", ".asm", ".src")
 OBJECT_TYPES = (".obj",)

@@ -19,7 +19,10 @@ additions:
   the breaker model's 17 ms (``constants.BREAKER.spacing``).
 
 Every label is exported with SUBR and has a header line, so that the program's
-files reach them with EXT.  The tables are loaded in sector 0 at ``INSTALL_ORG``
+files reach them with EXT.  Each seven-word table also exports its end, ``SCA7`` =
+SCAL+7 and so on (an EXT cannot take an offset in DAP-16, and names must differ in
+their first four characters): the axis loops count X from -7 to zero and index
+``SCA7,1``.  The tables are loaded in sector 0 at ``INSTALL_ORG``
 (ABS), where every sector reads them without an intersector link (the sector-0 map
 of dap_src/README.md); the file's relocatable part is empty.
 """
@@ -100,6 +103,15 @@ def _deck(cards: list[str]) -> str:
     return text
 
 
+def _end_label(table: str) -> str:
+    """The local label of a seven-word table's end: SCAL -> SCL7."""
+    return table[:3] + "7"
+
+
+def _end_card(table: str) -> str:
+    return _card(_end_label(table), "EQU", "*", f"{table}+7")
+
+
 def generate() -> str:
     body = C.dap_table_source().rstrip("\n").split("\n")
     out_body, keep = [], True
@@ -122,21 +134,31 @@ def generate() -> str:
     ]
     for lab in labels:
         cards.append(f"* {lab} - {TABLE_TITLES[lab]}")
+    cards += [f"* {_end_label(lab)} - {lab}+7, THE END (AXIS LOOPS INDEX IT BY X = -7..-1)"
+              for lab in labels]
     for lab, attr, title in GEOMETRY_CARDS:
         cards.append(f"* {lab} - {title}")
     cards.append("* OMSP - MINUS OMANIP'S SPACING OF AXIS OUTPUTS, MSEC (BREAKER)")
     cards.append("*")
     for lab in labels + [g[0] for g in GEOMETRY_CARDS] + ["OMSP"]:
         cards.append(_card("", "SUBR", lab))
+    for lab in labels:
+        cards.append(_card("", "SUBR", _end_label(lab)))
     cards.append(_card("", "ABS", "", "LOADED IN SECTOR 0 (THE README'S MAP)"))
     cards.append(_card("", "ORG", f"'{INSTALL_ORG:o}"))
-    cards += out_body
+    for line in out_body:
+        label = line[2:].split(":")[0] if line.startswith("* ") else None
+        if label in LOADED_TABLES[1:]:
+            cards.append(_end_card(LOADED_TABLES[LOADED_TABLES.index(label) - 1]))
+        cards.append(line)
+    cards.append(_end_card(LOADED_TABLES[-1]))
     cards.append("* IRAT: " + TABLE_TITLES["IRAT"])
     for a, w in zip(C.AXIS_TABLE, inverse_rate_words()):
         unit = "REV" if a.kind == "angle" else "IN"
         cards.append(_card("IRAT" if a.index == 0 else "", "DEC",
                            C.dap_dec_operand(w, C.TIME),
                            f"{a.name} {C.from_word(w, C.TIME):g} S/{unit}"))
+    cards.append(_end_card("IRAT"))
     cards.append("* GEOMETRY, INCHES B8")
     for lab, attr, title in GEOMETRY_CARDS:
         w = geo[lab]

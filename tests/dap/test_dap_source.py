@@ -71,9 +71,10 @@ def sector0_areas(rel):
     return areas
 
 
-def test_sector0_work_areas_are_disjoint_and_above_the_links():
+def test_sector0_work_areas_are_disjoint_and_clear_of_the_links():
     # the sector-0 map of dap_src/README.md: the link table grows up from '100, the
-    # work areas (never loaded, so the loader cannot see them) lie above it
+    # work areas (never loaded, so the loader cannot see them) lie above it or in the
+    # free words '20-'77 below it (not X, the key-in loader, '62 WTIM's counter, '63)
     from emulator.machine import Machine
     from tools.boot import DEFAULT_PROGRAM, assemble_sources
     image, labels = assemble_sources(list(DEFAULT_PROGRAM), Machine("ddp116"))
@@ -87,20 +88,20 @@ def test_sector0_work_areas_are_disjoint_and_above_the_links():
                 assert a not in words, f"{rel} {label}: '{a:o} is also {words[a]}"
                 words[a] = f"{rel} {label}"
     assert words, "no sector-0 work area found"
-    assert image.link_next <= min(words), (
-        f"the link table reaches '{image.link_next:o}, the work area starts at '{min(words):o}")
+    above = min(a for a in words if a >= image.link_base)
+    assert image.link_next <= above, (
+        f"the link table reaches '{image.link_next:o}, the work area starts at '{above:o}")
+    below = {a for a in words if a < image.link_base}
+    assert all(0o20 <= a and a not in (0o62, 0o63) for a in below), sorted(below)
     assert max(words) < 0o1000
     assert not set(words) & set(image.words)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "5,124 words linked (4,975 loaded + 149 sector-0 links; the hand files hand, obst, "
-    "hvar, grid 1,966 of them; main before the budget work 5,820 with 311 links): over "
-    "the report's 5,000.  strict: passes only when it fits"))
 def test_program_fits_the_budget():
     # the 1967 program with everything (the AUTO Exec and part 2 included) took about
     # 5,000 of the 8,192 words (Appendix III): the whole program as boot links it,
-    # sector-0 links included (common work areas are not loaded)
+    # sector-0 links included (common work areas are not loaded); 4,910 today (4,783
+    # loaded + 127 links; main before the budget work 5,820 with 311 links)
     from emulator.machine import Machine
     from tools.boot import DEFAULT_PROGRAM, assemble_sources
     image, _ = assemble_sources(list(DEFAULT_PROGRAM), Machine("ddp116"))

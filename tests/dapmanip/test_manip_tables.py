@@ -51,6 +51,7 @@ def test_the_harness_link_table_stays_below_the_work_areas():
     import armsession
     import harness
     from test_dap_source import FILES, sector0_areas
-    low = min(first for rel in FILES for first, _, _ in sector0_areas(rel))
     image = harness.build(harness.driver_source("IMVR"), armsession.LIBS).image
+    low = min(first for rel in FILES for first, _, _ in sector0_areas(rel)
+              if first >= image.link_base)
     assert image.link_next <= low, f"links to '{image.link_next:o}, work areas from '{low:o}"
