@@ -19,12 +19,25 @@ it, and the interpreter takes over there.
 This module only writes the source (``translate``); core.py owns the block table,
 compiles the source in the closure of the register cells, and invalidates a block
 when a word it was made from is written.
+
+The source is relocatable: every address that follows from the block's place (P,
+a current-sector operand, the block's id) is written as a marker constant, an
+offset from the block's sector, and ``place`` turns the compiled code's markers
+into that block's addresses.  A program that copies itself through memory (as
+AB16-CCT4 does, sector by sector) then compiles each shape of block once, not once
+per copy, and the code that runs has plain constants, as if compiled in place.
 """
 from __future__ import annotations
+
+import re
 
 from . import isa as ISA
 
 MAX_LEN = 48              # instructions per block at most
+RELOC = 1 << 48           # marker of an address: RELOC + offset from the block's sector
+BLOCK_ID = 2 << 48        # marker of the block's id: BLOCK_ID + offset (core.build)
+MARKED = RELOC >> 1       # constants from here on are markers (an offset may be < 0)
+HLT_WORD = 0              # HLT: a path that reaches one is not the one a block follows
 
 # bodies of the memory-reference instructions that neither branch nor skip, in terms
 # of ``ea`` (the effective address) and the register names of core.build; a store
@@ -90,9 +103,15 @@ class _Writer:
 
     def __init__(self, start):
         self.start = start
+        self.sector = sector_of(start)
         self.lines = []
         self.acc = 0          # half-cycles from the block's start to this instruction
         self.n = 0            # instructions before this one
+
+    def pos(self, a):
+        """An address that follows from the block's place (not one a sector-0
+        operand names), as a marker."""
+        return RELOC + a - self.sector
 
     def emit(self, text, indent=2):
         for ln in text.split("\n"):
@@ -101,12 +120,14 @@ class _Writer:
 
     def leave(self, p_expr, acc, n, indent):
         """Leave the block with P = p_expr after ``n`` instructions costing ``acc``."""
+        if isinstance(p_expr, int):           # (a str is written as it is)
+            p_expr = self.pos(p_expr)
         self.emit(f"P = {p_expr}\ncyc += {acc}\nic[0] += {n}\nreturn", indent)
 
     def leave_before(self, a, indent):
         """Leave before the instruction at ``a`` (the interpreter runs it)."""
         if self.n == 0:
-            self.emit(f"P = {a}\nreturn step1()", indent)
+            self.emit(f"P = {self.pos(a)}\nreturn step1()", indent)
         else:
             self.leave(a, self.acc, self.n, indent)
 
@@ -116,32 +137,31 @@ def _ea_source(w, a, mach, out):
     core.EA with P - 1 = a), as source setting ``ea``; returns the indirect
     half-cycles.  A pointer with a further flag leaves the block."""
     y = _direct_ea(w, a, mach)
+    Y = out.pos(y) if w & 0o1000 else y         # a current-sector operand moves
     pm = mach.pmask
     if mach.ext:                               # indirect first, then the index (post)
         if w & 0x8000:
-            out.emit(f"iw = M[{y}]\nif iw & 0x8000:")
+            out.emit(f"iw = M[{Y}]\nif iw & 0x8000:")
             out.leave_before(a, 3)
             ea = "(iw + M[0]) & 0o77777" if w & 0x4000 else "iw"
             out.emit(f"ea = ({ea}) & {pm}")
             return ISA.INDIRECT
-        out.emit(f"ea = ((M[0] + {y}) & 0o77777) & {pm}" if w & 0x4000 else f"ea = {y}")
+        out.emit(f"ea = ((M[0] + {Y}) & 0o77777) & {pm}" if w & 0x4000 else f"ea = {Y}")
         return 0
     bank = y & 0o40000
     if w & 0x4000:
-        yx = f"({bank} | (({y} + M[0]) & 0o37777))"
+        yx = f"({bank} | (({Y} + M[0]) & 0o37777))"
     else:
         yx = None
     if not w & 0x8000:
-        out.emit(f"ea = {yx} & {pm}" if yx else f"ea = {y & pm}")
+        out.emit(f"ea = {yx} & {pm}" if yx else f"ea = {Y}")
         return 0
-    # one level through a plain pointer; a pointer with a flag: the interpreter
-    out.emit(f"iw = M[{yx} & {pm}]" if yx else f"iw = M[{y & pm}]")
-    out.emit("if iw & 0xC000:")
+    # one level through a pointer, post-indexed if its tag says so (in the bank of
+    # the pointer's address); a pointer with a further indirect flag: the interpreter
+    out.emit(f"iw = M[{yx} & {pm}]" if yx else f"iw = M[{Y}]")
+    out.emit("if iw & 0x8000:")
     out.leave_before(a, 3)
-    if yx:
-        out.emit(f"ea = ({yx} & 0o40000 | (iw & 0o37777)) & {pm}")
-    else:
-        out.emit(f"ea = ({bank} | (iw & 0o37777)) & {pm}")
+    out.emit(f"ea = ({bank} | ((iw + M[0] if iw & 0x4000 else iw) & 0o37777)) & {pm}")
     return ISA.INDIRECT
 
 
@@ -149,7 +169,7 @@ def _store(value, const_ea, out):
     """A store of ``value`` at ``ea``; returns the source to run after the rest of the
     instruction if it wrote a translated word (None for a low address, never one)."""
     if const_ea is not None and not in_block_range(const_ea):
-        out.emit(f"write_low(ea, {value})")
+        out.emit(f"M[0] = {value}" if const_ea == 0 else f"write_low(ea, {value})")
         return None
     if const_ea is None:
         out.emit(f"if ea & 0o37760:\n    M[ea] = {value}\nelse:\n    write_low(ea, {value})")
@@ -177,10 +197,10 @@ def _mr(kind, w, a, mach, out, words):
                 return "loop"
             if a < const and const in words:     # a jump forward: the block goes on there
                 return const
-            out.leave(const, out.acc, out.n, 2)
+            out.leave(const if w & 0o1000 else str(const), out.acc, out.n, 2)
             return "end"
         n = _ea_source(w, a, mach, out)
-        out.emit(f"if ea == {a}:")            # a jump to itself: the idle skip
+        out.emit(f"if ea == {out.pos(a)}:")   # a jump to itself: the idle skip
         out.leave_before(a, 3)
         out.leave("ea", out.acc + cost + n, out.n + 1, 2)
         return "end"
@@ -210,29 +230,44 @@ def _mr(kind, w, a, mach, out, words):
         return None
     if name == "JST":
         keep = 0o100000 if mach.ext else 0o140000      # core's jkeep
-        hit = _store(f"(M[ea] & {keep}) | {pn & ~keep & 0xFFFF}", const, out)
+        hit = _store(f"(M[ea] & {keep}) | {out.pos(pn & ~keep & 0xFFFF)}", const, out)
         if hit:
             out.emit(f"if {hit}:\n    inval(ea)")
         out.leave(f"(ea + 1) & {mach.pmask}", total, out.n + 1, 2)
         return "end"
     if name == "CAS":
-        out.emit("a = A ^ 0x8000\nm = M[ea] ^ 0x8000\nif a == m:")
-        out.leave((pn + 1) & mach.pmask, total, out.n + 1, 3)
-        out.emit("if a < m:")
-        out.leave((pn + 2) & mach.pmask, total, out.n + 1, 3)
+        out.emit("a = A ^ 0x8000\nm = M[ea] ^ 0x8000")
+        ways = [("a > m", pn), ("a == m", (pn + 1) & mach.pmask), ("a < m", (pn + 2) & mach.pmask)]
+        # the block goes on along the first way that does not halt (a diagnostic's
+        # CAS / HLT / JMP on / HLT), the others leave it
+        k = next((i for i, (_, x) in enumerate(ways) if not _halts(x, words, mach)), 0)
+        for i, (test, x) in enumerate(ways):
+            if i != k:
+                out.emit(f"if {test}:")
+                out.leave(x, total, out.n + 1, 3)
         out.acc = total; out.n += 1
-        return None
+        return ways[k][1] if k else None
     if name == "IRS":
         out.emit("v = (M[ea] + 1) & 0xFFFF")
         hit = _store("v", const, out)
         if hit:
             out.emit(f"if {hit}:\n    inval(ea)")
-            out.leave(f"{pn} if v else {(pn + 1) & mach.pmask}", total, out.n + 1, 3)
+            out.leave(f"{out.pos(pn)} if v else {out.pos((pn + 1) & mach.pmask)}",
+                      total, out.n + 1, 3)
         out.emit("if not v:")
         out.leave((pn + 1) & mach.pmask, total, out.n + 1, 3)
         out.acc = total; out.n += 1
         return None
     return False
+
+
+def _halts(a, words, mach):
+    """Whether the word at ``a`` is a HLT or a direct JMP to one: a way a block does
+    not follow when it has another (a diagnostic's stop on an error)."""
+    w = words.get(a)
+    if w is not None and w & 0o176000 == 0o002000 and not w & 0o140000:
+        w = words.get(_direct_ea(w, a, mach))
+    return w == HLT_WORD
 
 
 def _direct_ea(w, a, mach):
@@ -245,7 +280,9 @@ def _direct_ea(w, a, mach):
     return y & mach.pmask
 
 
-def _skip(w, a, mach, out):
+def _skip(w, a, mach, out, words):
+    """A skip; returns the address the block goes on at: the next word, or past it
+    when that is a HLT (a diagnostic's "test / HLT on error") or the skip is SKP."""
     bits = w & 0o777
     terms = []
     if bits & 0o400:
@@ -258,12 +295,21 @@ def _skip(w, a, mach, out):
         terms.append(f"SS & {bits & 0o036}")
     if bits & 0o001:
         terms.append("C")
-    cond = " or ".join(f"({t})" for t in terms) or "False"
-    test = cond if w & 0o1000 else f"not ({cond})"
     cost = ISA.FETCH + ISA.SKIP_EXTRA
-    out.emit(f"if {test}:")
-    out.leave((a + 2) & mach.pmask, out.acc + cost, out.n + 1, 3)
+    a1, a2 = (a + 1) & mach.pmask, (a + 2) & mach.pmask
+    cond = " or ".join(f"({t})" for t in terms)
+    if not terms:                             # SKP always skips; reversed, never
+        go_on = a1 if w & 0o1000 else a2
+    elif _halts(a1, words, mach) and a2 in words:
+        out.emit(f"if {f'not ({cond})' if w & 0o1000 else cond}:")     # no skip
+        out.leave(a1, out.acc + cost, out.n + 1, 3)
+        go_on = a2
+    else:
+        out.emit(f"if {cond if w & 0o1000 else f'not ({cond})'}:")     # a skip
+        out.leave(a2, out.acc + cost, out.n + 1, 3)
+        go_on = a1
     out.acc += cost; out.n += 1
+    return go_on
 
 
 def _tail(w, a, mach, out):
@@ -271,7 +317,7 @@ def _tail(w, a, mach, out):
     loop core.py skips...): its interpreter handler, called where the interpreter
     would call it (P past it, the time at its start); whatever it does to P, the
     time, the tables or ``stop`` takes effect after the block."""
-    out.emit(f"cyc += {out.acc}\nic[0] += {out.n + 1}\nP = {(a + 1) & mach.pmask}\n"
+    out.emit(f"cyc += {out.acc}\nic[0] += {out.n + 1}\nP = {out.pos((a + 1) & mach.pmask)}\n"
              f"cyc += (T[{w}] or decode_into({w}))()\nreturn")
     out.n += 1
     return "tail"
@@ -286,10 +332,12 @@ def translate(start, words, classify, mach):
     a = start
     end = None
     last_at = 0
+    hi = start                                # past the last word read
     while out.n < MAX_LEN:
         if a not in words or not in_block_range(a) or a > mach.pmask:
             break
         w = words[a]
+        hi = max(hi, a + 1)
         kind = classify(w)
         at, n0, mark = out.acc, out.n, len(out.lines)
         if kind is None:
@@ -315,8 +363,9 @@ def translate(start, words, classify, mach):
                 a += 1
                 break
         elif kind[0] == "skip":
-            _skip(w, a, mach, out)
             last_at = at
+            a = _skip(w, a, mach, out, words)
+            continue
         elif kind[0] == "simple":
             out.emit(SIMPLE[kind[1]])
             out.acc += kind[2]; out.n += 1
@@ -334,14 +383,42 @@ def translate(start, words, classify, mach):
         out.leave(a, out.acc, out.n, 2)
     elif end == "loop":
         out.emit(f"cyc += {out.acc}\nic[0] += {out.n}\nif cyc + {last_at} >= stop:")
-        out.emit(f"P = {start}\nreturn", 3)
-    src = [f"def block_{start:o}{'x' if mach.ext else ''}{'d' if mach.dp else ''}():",
+        out.emit(f"P = {out.pos(start)}\nreturn", 3)
+    ident = BLOCK_ID + start - out.sector
+    src = [f"def {block_name(start - out.sector, mach)}():",
            f"    nonlocal {', '.join(REGISTERS)}",
-           f"    if BE[{mach.base + start}] != EP:",
-           f"        return stale({mach.base + start})",
+           f"    if BE[{ident}] != EP:",
+           f"        return stale({ident})",
            f"    if cyc + {last_at} >= stop:",
-           f"        P = {start}",
+           f"        P = {out.pos(start)}",
            "        return step1()",
            "    while True:"]
     src += out.lines
-    return "\n".join(src) + "\n", (start, a)
+    return "\n".join(src) + "\n", (start, hi)
+
+
+def sector_of(start):
+    """The address the markers of a block starting at ``start`` count from."""
+    return start & 0o77000
+
+
+def block_name(start, mach):
+    return f"block_{start:o}{'x' if mach.ext else ''}{'d' if mach.dp else ''}"
+
+
+def markers_kept(src, code):
+    """Whether every marker constant of the compiled code is one the source wrote
+    (none folded with another constant by the compiler; dead code may drop some)."""
+    written = {int(x) for x in re.findall(r"\b\d{15,}\b", src)}
+    return {c for c in code.co_consts if type(c) is int and c >= MARKED} <= written
+
+
+def place(code, start, mach):
+    """The code of a block compiled from relocatable source, for the block starting
+    at ``start``: its markers replaced by that block's addresses and id."""
+    s = sector_of(start)
+    consts = tuple(c if type(c) is not int or c < MARKED else
+                   (c - BLOCK_ID + s + mach.base if c >= BLOCK_ID - MARKED else c - RELOC + s)
+                   for c in code.co_consts)
+    name = block_name(start, mach)
+    return code.replace(co_consts=consts, co_name=name, co_qualname=name)

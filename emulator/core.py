@@ -39,15 +39,18 @@ SHIFT_MEMO = 4096       # results a shift word remembers
 _BLOCK_CODE = {}        # block source -> code object, shared by every machine built
 
 
-def _compile_block(src, name):
+def _compile_block(src):
     """The code object of a block's function, compiled as a closure over the names
-    of build() (blocks.FREE), so it reads and assigns the same register cells."""
+    of build() (blocks.FREE), so it reads and assigns the same register cells; its
+    addresses are still markers (blocks.place)."""
     code = _BLOCK_CODE.get(src)
     if code is None:
         wrapper = ("def _cells():\n    " + " = ".join(BLK.FREE) + " = None\n"
                    + "".join("    " + ln + "\n" for ln in src.splitlines()))
-        outer = compile(wrapper, f"<emulator block {name}>", "exec").co_consts[0]
+        outer = compile(wrapper, "<emulator block>", "exec").co_consts[0]
         code = next(c for c in outer.co_consts if isinstance(c, types.CodeType))
+        if not BLK.markers_kept(src, code):
+            raise AssertionError(f"a block's address markers were folded:\n{src}")
         _BLOCK_CODE[src] = code
     return code
 
@@ -90,7 +93,9 @@ def build(cfg, M, bus, clock, devtab, ic):
     CF = bytearray(size); WR = bytearray(size); BE = [0] * (4 * size); EP = 0
     heat = bytearray(4 * size)
     spans = {}; bwords = {}; cover = {}
-    translated = {}                 # (mode, start, the words it saw) -> blocks.translate's
+    # (mode, where the start is in its sector, the words it saw...) -> what
+    # blocks.translate made of them (the same at any place: blocks.place)
+    translated = {}
     ilog = None             # a list: (half-cycle, P) of every interrupt taken, for tests
 
     # ---------------------------------------------------------------- addressing
@@ -227,10 +232,10 @@ def build(cfg, M, bus, clock, devtab, ic):
             nonlocal P
             P_at = P - 1
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             P = ea
             if ea == P_at and skip_ok:
@@ -246,10 +251,10 @@ def build(cfg, M, bus, clock, devtab, ic):
             nonlocal P
             P_at = P - 1
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             P = ea
             if ea == P_at and skip_ok:
@@ -310,10 +315,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             A = M[ea]
             return 4 + n
@@ -323,10 +328,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             A = M[ea]
             return 4 + n
@@ -384,10 +389,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A, B, SC
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             SC = A & 0o77
             A = M[ea & ~1]
@@ -399,10 +404,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A, B, SC
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             SC = A & 0o77
             A = M[ea & ~1]
@@ -456,10 +461,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             A &= M[ea]
             return 4 + n
@@ -469,10 +474,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             A &= M[ea]
             return 4 + n
@@ -537,10 +542,10 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_STA_iz(w, addr):
         def h():
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             if ea & 0o37760:
                 M[ea] = A
@@ -554,10 +559,10 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_STA_ic(w, addr):
         def h():
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             if ea & 0o37760:
                 M[ea] = A
@@ -668,10 +673,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal SC
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             SC = A & 0o77
             if ea & 0o37760:
@@ -694,10 +699,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal SC
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             SC = A & 0o77
             if ea & 0o37760:
@@ -773,10 +778,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             A ^= M[ea]
             return 4 + n
@@ -786,10 +791,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             A ^= M[ea]
             return 4 + n
@@ -851,10 +856,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A, C
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             m = M[ea]
             r = A + m
@@ -867,10 +872,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A, C
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             m = M[ea]
             r = A + m
@@ -921,10 +926,10 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_DAD_iz(w, addr):
         def h():
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             dpadd(ea, 1)
             return 6 + n
@@ -933,10 +938,10 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_DAD_ic(w, addr):
         def h():
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             dpadd(ea, 1)
             return 6 + n
@@ -997,10 +1002,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A, C
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             m = M[ea]
             r = A - m
@@ -1013,10 +1018,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A, C
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             m = M[ea]
             r = A - m
@@ -1067,10 +1072,10 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_DSB_iz(w, addr):
         def h():
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             dpadd(ea, -1)
             return 6 + n
@@ -1079,10 +1084,10 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_DSB_ic(w, addr):
         def h():
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             dpadd(ea, -1)
             return 6 + n
@@ -1155,10 +1160,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal P
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             if ea & 0o37760:
                 M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
@@ -1174,10 +1179,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal P
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             if ea & 0o37760:
                 M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
@@ -1275,10 +1280,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal P
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             v = (M[ea] + 1) & 0xFFFF
             if ea & 0o37760:
@@ -1296,10 +1301,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal P
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             v = (M[ea] + 1) & 0xFFFF
             if ea & 0o37760:
@@ -1385,10 +1390,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal P
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             a = A ^ 0x8000
             m = M[ea] ^ 0x8000
@@ -1403,10 +1408,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal P
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             a = A ^ 0x8000
             m = M[ea] ^ 0x8000
@@ -1494,10 +1499,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             v = M[ea]
             if ea & 0o37760:
@@ -1514,10 +1519,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             v = M[ea]
             if ea & 0o37760:
@@ -1605,10 +1610,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A, B, SC
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             a = A - ((A & 0x8000) << 1)
             m = M[ea]
@@ -1624,10 +1629,10 @@ def build(cfg, M, bus, clock, devtab, ic):
         def h():
             nonlocal A, B, SC
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             a = A - ((A & 0x8000) << 1)
             m = M[ea]
@@ -1684,10 +1689,10 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_DIV_iz(w, addr):
         def h():
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             extra = divide(M[ea])
             return 2 + n + extra
@@ -1696,10 +1701,10 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_DIV_ic(w, addr):
         def h():
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             extra = divide(M[ea])
             return 2 + n + extra
@@ -1763,10 +1768,10 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_STX_iz(w, addr):
         def h():
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             if ea & 0o37760:
                 M[ea] = M[0]
@@ -1780,10 +1785,10 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_STX_ic(w, addr):
         def h():
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             if ea & 0o37760:
                 M[ea] = M[0]
@@ -1849,10 +1854,10 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_LDX_iz(w, addr):
         def h():
             ea = M[addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             v = M[ea]
             M[0] = v
@@ -1864,10 +1869,10 @@ def build(cfg, M, bus, clock, devtab, ic):
     def mk_LDX_ic(w, addr):
         def h():
             ea = M[((P - 1) & 0o77000) | addr]
-            if ea & 0xC000:
+            if ea & 0x8000:
                 ea, n = EA(w)
             else:
-                ea &= pmask
+                ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
                 n = INDIRECT
             v = M[ea]
             M[0] = v
@@ -2644,13 +2649,21 @@ def build(cfg, M, bus, clock, devtab, ic):
     def make_block(p, i):
         end = min(p + BLK.MAX_LEN + 2, size)
         for x in range(p, end):
-            if WR[x] >= WR_MAX:  # a word the program keeps changing: interpreted
+            # a word the program keeps changing is interpreted; a bank's low words
+            # are never in a block (blocks.in_block_range)
+            if WR[x] >= WR_MAX or not x & 0o37760:
                 end = x
                 break
-        key = (EXT, DP, p, tuple(M[p:end]))
+        # what the translation depends on besides the words: the start's place in
+        # its sector, its bank, whether its sector is a bank's first, the memory's end
+        key = (EXT, DP, p & 0o777, p & 0o40000, not p & 0o37000,
+               p + BLK.MAX_LEN + 4 >= size, tuple(M[p:end]))
         r = translated.get(key, False)
+        mach = MACH[(EXT, DP)]
         if r is False:
-            r = BLK.translate(p, dict(zip(range(p, end), key[3])), classify, MACH[(EXT, DP)])
+            r = BLK.translate(p, dict(zip(range(p, end), key[-1])), classify, mach)
+            if r is not None:
+                r = r[0], r[1][1] - p
             if len(translated) > 1 << 14:
                 translated.clear()
             translated[key] = r
@@ -2658,11 +2671,11 @@ def build(cfg, M, bus, clock, devtab, ic):
             if end > p:          # (for ever if the first keeps changing)
                 watch(i, p, min(p + 2, end))
             return None
-        src, (lo, hi) = r
-        code = _compile_block(src, f"'{p:o}")
+        src, length = r
+        code = BLK.place(_compile_block(src), p, mach)
         fn = types.FunctionType(code, globals(), code.co_name, None,
                                 tuple(CELLS[n] for n in code.co_freevars))
-        watch(i, lo, hi)
+        watch(i, p, p + length)
         BE[i] = EP
         return fn
 

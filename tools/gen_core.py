@@ -67,11 +67,13 @@ EA_PREFIX = {
     "c": "ea = ((P - 1) & 0o77000) | addr",             # direct, current sector
     "xz": "ea = (addr + M[0]) & xmask",                 # indexed, sector 0
     "xc": "ea = ((((P - 1) & 0o77000) | addr) + M[0]) & xmask",  # indexed, current
-    # one level of indirection through a plain pointer (no tag, no further flag):
+    # one level of indirection through a pointer with no further flag, post-indexed
+    # if its tag says so (memory of at most 16K, not extended: xmask is pmask):
     # the common "JMP* entry" and "LDA* pointer"; anything else takes EA()
-    "iz": "ea = M[addr]\nif ea & 0xC000:\n    ea, n = EA(w)\nelse:\n    ea &= pmask\n    n = INDIRECT",
-    "ic": "ea = M[((P - 1) & 0o77000) | addr]\nif ea & 0xC000:\n    ea, n = EA(w)\n"
-          "else:\n    ea &= pmask\n    n = INDIRECT",
+    "iz": "ea = M[addr]\nif ea & 0x8000:\n    ea, n = EA(w)\nelse:\n"
+          "    ea = (ea + M[0] if ea & 0x4000 else ea) & xmask\n    n = INDIRECT",
+    "ic": "ea = M[((P - 1) & 0o77000) | addr]\nif ea & 0x8000:\n    ea, n = EA(w)\nelse:\n"
+          "    ea = (ea + M[0] if ea & 0x4000 else ea) & xmask\n    n = INDIRECT",
     "g": "ea, n = EA(w)",                               # indirect (any depth)
 }
 MODES_WITH_N = ("iz", "ic", "g")

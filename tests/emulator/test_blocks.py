@@ -228,7 +228,7 @@ def test_blocks_are_used_and_dropped():
     m.cpu.p = 0o1000
     assert m.cpu.run() == "HLT"
     assert m.memory[0o300] == 3000 and m.cpu.instructions == 5 * 1000
-    assert m.cpu.blocks() == 1 and any("block_1000" in src for src in core._BLOCK_CODE)
+    assert m.cpu.blocks() == 1 and any(src.startswith("def block_0()") for src in core._BLOCK_CODE)
     # from outside: ADD becomes SUB
     m.deposit(0o1001, [SUB | 0o301])
     m.deposit(0o302, [(-10) & 0xFFFF])
@@ -246,3 +246,103 @@ def test_blocks_are_used_and_dropped():
         assert m.cpu.run() == "HLT"
         assert m.memory[0o300] == (3 - 3 * 99) & 0xFFFF and m.cpu.cycles == 100 * 36 - 2 + 3
         assert m.cpu.instructions == 100 * 9 - 1 + 1 and (m.cpu.blocks() > 0) == blocks
+
+
+def guarded(rng, n, full, at):
+    """``n`` random straight runs, each behind a guard a diagnostic would write: a skip
+    or a CAS with a HLT (or a JMP to one) on the way it should not take; ``at``: the
+    address of the first word."""
+    out = []
+
+    def here():
+        return CUR | ((at + len(out)) & 0o777)
+    for _ in range(n):
+        out += straight(rng, n=rng.randrange(1, 5), full=full)
+        k = rng.random()
+        if k < 0.3:                      # a skip that passes, over a HLT
+            out += [0o140040, rng.choice([SZE, 0o100400, 0o100100]), HLT]
+        elif k < 0.55:                   # a skip over a JMP to a HLT
+            out += [0o140040, SZE]
+            out += [JMP | (here() + 2) & 0o1777, JMP | (here() + 3) & 0o1777, HLT]
+        elif k < 0.8:                    # CAS / HLT (or a JMP to one) / JMP on / HLT
+            c = rng.randrange(DATA, DATA + 0o60)
+            out.append(LDA | c)
+            first = HLT if rng.random() < 0.5 else JMP | (here() + 3) & 0o1777
+            out += [CAS | c, first, JMP | (here() + 5) & 0o1777, HLT, HLT]
+        else:                            # SKP over anything; NOP
+            out += [0o100000, rng.randrange(0, 0x10000), 0o101000]
+    return out
+
+
+@pytest.mark.parametrize("model,words", [("ddp116", None), ("h316", 32768)])
+@pytest.mark.parametrize("seed", range(20))
+def test_guarded_programs_same_both_ways(model, words, seed):
+    """Blocks go on past a guard's HLT (blocks._halts): the way taken, the time and
+    everything else as in the interpreter (the last HLT reached by a skip not taken)."""
+    mem, irqs, ready_every, limit = program(seed, model)
+    rng = random.Random(1000 + seed)
+    full = isa.MODELS[model].full_516
+    code = guarded(rng, 12, full, CODE)
+    # and one that fails at the j-th pass, where a block made long before leaves for it
+    j = rng.randrange(3, 15)
+    mem[DATA + 0o70] = [(mem[0o77][0] + j) & 0xFFFF]
+    code += [LDA | 0o77, SUB | DATA + 0o70, 0o101040, HLT]
+    mem[CODE] = code + [IRS | 0o77, JMP | CUR | (CODE & 0o777), SZE, HLT]
+    r = same_both_ways(model, mem, irqs, ready_every, limit, memory_words=words)
+    assert r["instructions"] > 50
+
+
+ROUTINE_DATA = 0o40
+SZE = 0o100040
+
+
+def routine(base):
+    """A subroutine at ``base`` with its data in its own sector (current-sector
+    operands, a pointer, a counted loop, a guard) and one sector-0 operand."""
+    d = lambda k: CUR | ((base + ROUTINE_DATA + k) & 0o777)
+    code = [0, LDA | d(0), ADD | DATA, STA | d(1), IRS | d(2), JMP | CUR | ((base + 1) & 0o777),
+            LDA | IND | d(3), ERA | d(4), SZE, HLT, LDA | d(5), STA | d(2),
+            JMP | IND | CUR | (base & 0o777)]
+    return code + [0] * (ROUTINE_DATA - len(code)) + [
+        5, 0, (-4) & 0xFFFF, base + ROUTINE_DATA + 4, 0o1234, (-4) & 0xFFFF]
+
+
+def copies(model, words, ext, bases, blocks):
+    """Run ``routine`` copied to every address of ``bases``, each called in turn
+    through a pointer, twice over; the machine's state after."""
+    m = Machine(model, memory_words=words, blocks=blocks)
+    driver = [EXA] if ext else []
+    for i, b in enumerate(bases):
+        m.deposit(b, routine(b))
+        m.deposit(0o200 + i, [b])
+        driver.append(JST | IND | (0o200 + i))
+    m.deposit(0o1000, driver + [IRS | 0o300 + 0o77, JMP | 0o1000 + len(driver) * 0, HLT])
+    m.deposit(DATA, [7])
+    m.deposit(DATA + 0o77, [(-2) & 0xFFFF])
+    m.cpu.p = 0o1000
+    reason = m.cpu.run(2_000_000)
+    return dict(reason=reason, cycles=m.cpu.cycles, instructions=m.cpu.instructions,
+                registers=m.cpu.registers(), memory=list(m.memory))
+
+
+@pytest.mark.parametrize("model,words,ext,bases", [
+    ("ddp116", None, False, [0o2100, 0o3100, 0o6100, 0o7700]),
+    ("h316", 32768, False, [0o2100, 0o3100, 0o37100, 0o37700]),
+    ("h316", 32768, True, [0o2100, 0o40100, 0o41100, 0o77100, 0o77700]),
+])
+def test_copies_of_code_same_both_ways(model, words, ext, bases):
+    """The same code at other places (a program that moves itself, as AB16-CCT4 does)
+    runs as the interpreter runs it, a copy at the top of memory or a bank's start too."""
+    fast = copies(model, words, ext, bases, True)
+    slow = copies(model, words, ext, bases, False)
+    assert fast == slow
+    assert fast["reason"] == "HLT" and fast["memory"][DATA + 0o77] == 0
+
+
+def test_copies_of_code_compile_once():
+    """Not a timing: a block's code, once compiled, serves its copies in other sectors."""
+    from emulator import core
+    copies("ddp116", None, False, [0o4200], True)
+    before = len(core._BLOCK_CODE)
+    copies("ddp116", None, False, [0o2200, 0o3200, 0o5200, 0o6200], True)
+    assert len(core._BLOCK_CODE) == before
