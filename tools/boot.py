@@ -35,10 +35,10 @@ ROOT = Path(__file__).resolve().parents[1]
 #: teletype demo stays available as dap_src/demo/hello.dap.  Package data of dap_src,
 #: so that an installed ddp116 finds it.
 DEFAULT_PROGRAM = [source(p) for p in (
-    "exec/ttyx.dap", "cmds/punch.dap", "cmds/grip.dap", "lib/arith.dap",
-    "cmds/iref.dap", "lib/tty.dap", "tables/grid.dap", "tables/install.dap",
-    "cmds/hvar.dap", "manip/obst.dap", "manip/hand.dap", "manip/manio.dap",
-    "cmds/modes.dap", "cmds/type.dap", "exec/autox.dap", "cmds/move.dap")]
+    "exec/ttyx.dap", "cmds/move.dap", "lib/arith.dap", "cmds/iref.dap",
+    "cmds/modes.dap", "manip/obst.dap", "manip/manio.dap", "tables/install.dap",
+    "manip/hand.dap", "lib/tty.dap", "tables/grid.dap", "cmds/hvar.dap",
+    "cmds/punch.dap", "exec/autox.dap", "cmds/grip.dap", "cmds/type.dap")]
 
 SOURCE_TYPES = (".dap", ".asm", ".src")
 OBJECT_TYPES = (".obj",)
