@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import copy
+import gc
 from pathlib import Path
 
 import pytest
@@ -34,3 +35,11 @@ def assembled_once():
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(tools.boot, "build_image", _memo(tools.boot.build_image))
         yield
+
+
+def pytest_collection_finish(session):
+    """What collection built (modules, numpy, the test items) lives to the end of the
+    run: frozen out of the cyclic collector's way, so that its full collections, run
+    as the tests make and drop machines, do not walk all of it again each time."""
+    gc.collect()
+    gc.freeze()
