@@ -72,6 +72,10 @@ SIMPLE = {
     "IAB": "SC = B & 0o77\nA, B = B, A", "SCA": "A = SC & 0o77",
     "NOP": "",
 }
+# the instructions whose constant effective address is written in place of ``ea``
+# (none that combines ea with another constant, which the compiler would fold)
+LITERAL_EA = {"LDA", "ANA", "ERA", "ADD", "SUB", "STA", "IMA", "STX", "MPY", "DAD", "DSB",
+              "LDX", "IRS", "CAS"}
 # the registers a block may assign (declared nonlocal in every block)
 REGISTERS = ("A", "B", "C", "SC", "P", "cyc")
 # every name of core.build a block may read (the closure it is given)
@@ -107,6 +111,7 @@ class _Writer:
         self.lines = []
         self.acc = 0          # half-cycles from the block's start to this instruction
         self.n = 0            # instructions before this one
+        self.ea = None        # the constant written for ``ea`` in this instruction
 
     def pos(self, a):
         """An address that follows from the block's place (not one a sector-0
@@ -114,6 +119,8 @@ class _Writer:
         return RELOC + a - self.sector
 
     def emit(self, text, indent=2):
+        if self.ea is not None:
+            text = re.sub(r"\bea\b", self.ea, text)
         for ln in text.split("\n"):
             if ln:
                 self.lines.append("    " * indent + ln)
@@ -161,7 +168,8 @@ def _ea_source(w, a, mach, out):
     out.emit(f"iw = M[{yx} & {pm}]" if yx else f"iw = M[{Y}]")
     out.emit("if iw & 0x8000:")
     out.leave_before(a, 3)
-    out.emit(f"ea = ({bank} | ((iw + M[0] if iw & 0x4000 else iw) & 0o37777)) & {pm}")
+    v = "(iw + M[0] if iw & 0x4000 else iw)"
+    out.emit(f"ea = {bank} | ({v} & 0o37777)" if bank else f"ea = {v} & {pm & 0o37777}")
     return ISA.INDIRECT
 
 
@@ -178,7 +186,7 @@ def _store(value, const_ea, out):
     return "CF[ea]"
 
 
-def _mr(kind, w, a, mach, out, words):
+def _mr(kind, w, a, mach, out, words, seen):
     """One memory-reference instruction; returns 'end' if it ends the block, 'loop' if
     it jumps back to the block's start, the address it jumps forward to, None to go
     on, False if not translatable."""
@@ -208,7 +216,11 @@ def _mr(kind, w, a, mach, out, words):
         w2 = words[pn]
         if w2 & 0o176000 == 0o002000 and _direct_ea(w2, pn, mach) == a:
             return False                       # IRS / JMP *-1: core.count_loop's
-    n = _ea_source(w, a, mach, out)
+    if const is not None and name in LITERAL_EA:
+        out.ea = str(out.pos(const) if w & 0o1000 else const)
+        n = 0
+    else:
+        n = _ea_source(w, a, mach, out)
     total = out.acc + cost + n
     if name in MR_PLAIN:
         hit = None
@@ -238,9 +250,13 @@ def _mr(kind, w, a, mach, out, words):
     if name == "CAS":
         out.emit("a = A ^ 0x8000\nm = M[ea] ^ 0x8000")
         ways = [("a > m", pn), ("a == m", (pn + 1) & mach.pmask), ("a < m", (pn + 2) & mach.pmask)]
-        # the block goes on along the first way that does not halt (a diagnostic's
-        # CAS / HLT / JMP on / HLT), the others leave it
+        # the block goes on along the way run most often so far, else the first
+        # that does not halt (a diagnostic's CAS / HLT / JMP on / HLT); the others
+        # leave it
         k = next((i for i, (_, x) in enumerate(ways) if not _halts(x, words, mach)), 0)
+        runs = [seen(x) for _, x in ways]
+        if runs.count(max(runs)) == 1:
+            k = runs.index(max(runs))
         for i, (test, x) in enumerate(ways):
             if i != k:
                 out.emit(f"if {test}:")
@@ -259,6 +275,11 @@ def _mr(kind, w, a, mach, out, words):
         out.acc = total; out.n += 1
         return None
     return False
+
+
+def _follow(a1, a2, seen):
+    """Whether the way at ``a2`` has been run more often than the one at ``a1``."""
+    return seen(a2) > seen(a1)
 
 
 def _halts(a, words, mach):
@@ -280,9 +301,10 @@ def _direct_ea(w, a, mach):
     return y & mach.pmask
 
 
-def _skip(w, a, mach, out, words):
-    """A skip; returns the address the block goes on at: the next word, or past it
-    when that is a HLT (a diagnostic's "test / HLT on error") or the skip is SKP."""
+def _skip(w, a, mach, out, words, seen):
+    """A skip; returns the address the block goes on at: the way run more often so
+    far (``seen``), else the next word unless that is a HLT (a diagnostic's "test /
+    HLT on error"); past it for SKP."""
     bits = w & 0o777
     terms = []
     if bits & 0o400:
@@ -300,7 +322,7 @@ def _skip(w, a, mach, out, words):
     cond = " or ".join(f"({t})" for t in terms)
     if not terms:                             # SKP always skips; reversed, never
         go_on = a1 if w & 0o1000 else a2
-    elif _halts(a1, words, mach) and a2 in words:
+    elif _follow(a1, a2, seen) if seen(a1) != seen(a2) else _halts(a1, words, mach):
         out.emit(f"if {f'not ({cond})' if w & 0o1000 else cond}:")     # no skip
         out.leave(a1, out.acc + cost, out.n + 1, 3)
         go_on = a2
@@ -323,11 +345,12 @@ def _tail(w, a, mach, out):
     return "tail"
 
 
-def translate(start, words, classify, mach):
+def translate(start, words, classify, mach, seen=lambda a: 0):
     """Source of the block starting at ``start`` (``words``: address -> word, enough
     of memory from ``start`` on; ``classify(w)`` says what the interpreter makes of a
-    word, see core.build) and the addresses it covers (start, end); None if fewer
-    than two instructions can be translated."""
+    word, see core.build; ``seen(a)`` how often the word at ``a`` has run, roughly,
+    which decides the way a block follows from a skip or a CAS) and the addresses it
+    covers (start, end); None if fewer than two instructions can be translated."""
     out = _Writer(start)
     a = start
     end = None
@@ -346,7 +369,8 @@ def translate(start, words, classify, mach):
             a += 1
             break
         if kind[0] == "mr":
-            r = _mr(kind, w, a, mach, out, words)
+            r = _mr(kind, w, a, mach, out, words, seen)
+            out.ea = None
             if r is False:
                 del out.lines[mark:]
                 out.acc, out.n = at, n0
@@ -364,7 +388,7 @@ def translate(start, words, classify, mach):
                 break
         elif kind[0] == "skip":
             last_at = at
-            a = _skip(w, a, mach, out, words)
+            a = _skip(w, a, mach, out, words, seen)
             continue
         elif kind[0] == "simple":
             out.emit(SIMPLE[kind[1]])

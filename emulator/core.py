@@ -265,6 +265,89 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 2 + n
         return h
 
+    def mk_JMP_bz(w, addr):
+        def h():
+            nonlocal P
+            P_at = P - 1
+            ea = ((P - 1) & 0o40000) | addr
+            P = ea
+            if ea == P_at and skip_ok:
+                span = stop - cyc
+                if span > 2:
+                    ic[0] += span // 2
+                    return -(-span // 2) * 2
+            return 2
+        return h
+
+    def mk_JMP_bxz(w, addr):
+        def h():
+            nonlocal P
+            P_at = P - 1
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            P = ea
+            if ea == P_at and skip_ok:
+                span = stop - cyc
+                if span > 2:
+                    ic[0] += span // 2
+                    return -(-span // 2) * 2
+            return 2
+        return h
+
+    def mk_JMP_bxc(w, addr):
+        def h():
+            nonlocal P
+            P_at = P - 1
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            P = ea
+            if ea == P_at and skip_ok:
+                span = stop - cyc
+                if span > 2:
+                    ic[0] += span // 2
+                    return -(-span // 2) * 2
+            return 2
+        return h
+
+    def mk_JMP_biz(w, addr):
+        def h():
+            nonlocal P
+            P_at = P - 1
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            P = ea
+            if ea == P_at and skip_ok:
+                span = stop - cyc
+                if span > 2:
+                    ic[0] += span // 2
+                    return -(-span // 2) * 2
+            return 2 + n
+        return h
+
+    def mk_JMP_bic(w, addr):
+        def h():
+            nonlocal P
+            P_at = P - 1
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            P = ea
+            if ea == P_at and skip_ok:
+                span = stop - cyc
+                if span > 2:
+                    ic[0] += span // 2
+                    return -(-span // 2) * 2
+            return 2 + n
+        return h
+
     def mk_JMP_g(w, addr):
         def h():
             nonlocal P
@@ -332,6 +415,59 @@ def build(cfg, M, bus, clock, devtab, ic):
                 ea, n = EA(w)
             else:
                 ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
+                n = INDIRECT
+            A = M[ea]
+            return 4 + n
+        return h
+
+    def mk_LDA_bz(w, addr):
+        def h():
+            nonlocal A
+            ea = ((P - 1) & 0o40000) | addr
+            A = M[ea]
+            return 4
+        return h
+
+    def mk_LDA_bxz(w, addr):
+        def h():
+            nonlocal A
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            A = M[ea]
+            return 4
+        return h
+
+    def mk_LDA_bxc(w, addr):
+        def h():
+            nonlocal A
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            A = M[ea]
+            return 4
+        return h
+
+    def mk_LDA_biz(w, addr):
+        def h():
+            nonlocal A
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            A = M[ea]
+            return 4 + n
+        return h
+
+    def mk_LDA_bic(w, addr):
+        def h():
+            nonlocal A
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
                 n = INDIRECT
             A = M[ea]
             return 4 + n
@@ -415,6 +551,69 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 6 + n
         return h
 
+    def mk_DLD_bz(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = ((P - 1) & 0o40000) | addr
+            SC = A & 0o77
+            A = M[ea & ~1]
+            B = M[ea | 1]
+            return 6
+        return h
+
+    def mk_DLD_bxz(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            SC = A & 0o77
+            A = M[ea & ~1]
+            B = M[ea | 1]
+            return 6
+        return h
+
+    def mk_DLD_bxc(w, addr):
+        def h():
+            nonlocal A, B, SC
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            SC = A & 0o77
+            A = M[ea & ~1]
+            B = M[ea | 1]
+            return 6
+        return h
+
+    def mk_DLD_biz(w, addr):
+        def h():
+            nonlocal A, B, SC
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            SC = A & 0o77
+            A = M[ea & ~1]
+            B = M[ea | 1]
+            return 6 + n
+        return h
+
+    def mk_DLD_bic(w, addr):
+        def h():
+            nonlocal A, B, SC
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            SC = A & 0o77
+            A = M[ea & ~1]
+            B = M[ea | 1]
+            return 6 + n
+        return h
+
     def mk_DLD_g(w, addr):
         def h():
             nonlocal A, B, SC
@@ -478,6 +677,59 @@ def build(cfg, M, bus, clock, devtab, ic):
                 ea, n = EA(w)
             else:
                 ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
+                n = INDIRECT
+            A &= M[ea]
+            return 4 + n
+        return h
+
+    def mk_ANA_bz(w, addr):
+        def h():
+            nonlocal A
+            ea = ((P - 1) & 0o40000) | addr
+            A &= M[ea]
+            return 4
+        return h
+
+    def mk_ANA_bxz(w, addr):
+        def h():
+            nonlocal A
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            A &= M[ea]
+            return 4
+        return h
+
+    def mk_ANA_bxc(w, addr):
+        def h():
+            nonlocal A
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            A &= M[ea]
+            return 4
+        return h
+
+    def mk_ANA_biz(w, addr):
+        def h():
+            nonlocal A
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            A &= M[ea]
+            return 4 + n
+        return h
+
+    def mk_ANA_bic(w, addr):
+        def h():
+            nonlocal A
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
                 n = INDIRECT
             A &= M[ea]
             return 4 + n
@@ -563,6 +815,79 @@ def build(cfg, M, bus, clock, devtab, ic):
                 ea, n = EA(w)
             else:
                 ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
+                n = INDIRECT
+            if ea & 0o37760:
+                M[ea] = A
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, A)
+            return 4 + n
+        return h
+
+    def mk_STA_bz(w, addr):
+        def h():
+            ea = ((P - 1) & 0o40000) | addr
+            if ea & 0o37760:
+                M[ea] = A
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, A)
+            return 4
+        return h
+
+    def mk_STA_bxz(w, addr):
+        def h():
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            if ea & 0o37760:
+                M[ea] = A
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, A)
+            return 4
+        return h
+
+    def mk_STA_bxc(w, addr):
+        def h():
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            if ea & 0o37760:
+                M[ea] = A
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, A)
+            return 4
+        return h
+
+    def mk_STA_biz(w, addr):
+        def h():
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            if ea & 0o37760:
+                M[ea] = A
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, A)
+            return 4 + n
+        return h
+
+    def mk_STA_bic(w, addr):
+        def h():
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
                 n = INDIRECT
             if ea & 0o37760:
                 M[ea] = A
@@ -721,6 +1046,124 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 6 + n
         return h
 
+    def mk_DST_bz(w, addr):
+        def h():
+            nonlocal SC
+            ea = ((P - 1) & 0o40000) | addr
+            SC = A & 0o77
+            if ea & 0o37760:
+                M[ea] = A
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, A)
+            ea |= 1
+            if ea & 0o37760:
+                M[ea] = B
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, B)
+            return 6
+        return h
+
+    def mk_DST_bxz(w, addr):
+        def h():
+            nonlocal SC
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            SC = A & 0o77
+            if ea & 0o37760:
+                M[ea] = A
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, A)
+            ea |= 1
+            if ea & 0o37760:
+                M[ea] = B
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, B)
+            return 6
+        return h
+
+    def mk_DST_bxc(w, addr):
+        def h():
+            nonlocal SC
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            SC = A & 0o77
+            if ea & 0o37760:
+                M[ea] = A
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, A)
+            ea |= 1
+            if ea & 0o37760:
+                M[ea] = B
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, B)
+            return 6
+        return h
+
+    def mk_DST_biz(w, addr):
+        def h():
+            nonlocal SC
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            SC = A & 0o77
+            if ea & 0o37760:
+                M[ea] = A
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, A)
+            ea |= 1
+            if ea & 0o37760:
+                M[ea] = B
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, B)
+            return 6 + n
+        return h
+
+    def mk_DST_bic(w, addr):
+        def h():
+            nonlocal SC
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            SC = A & 0o77
+            if ea & 0o37760:
+                M[ea] = A
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, A)
+            ea |= 1
+            if ea & 0o37760:
+                M[ea] = B
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, B)
+            return 6 + n
+        return h
+
     def mk_DST_g(w, addr):
         def h():
             nonlocal SC
@@ -795,6 +1238,59 @@ def build(cfg, M, bus, clock, devtab, ic):
                 ea, n = EA(w)
             else:
                 ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
+                n = INDIRECT
+            A ^= M[ea]
+            return 4 + n
+        return h
+
+    def mk_ERA_bz(w, addr):
+        def h():
+            nonlocal A
+            ea = ((P - 1) & 0o40000) | addr
+            A ^= M[ea]
+            return 4
+        return h
+
+    def mk_ERA_bxz(w, addr):
+        def h():
+            nonlocal A
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            A ^= M[ea]
+            return 4
+        return h
+
+    def mk_ERA_bxc(w, addr):
+        def h():
+            nonlocal A
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            A ^= M[ea]
+            return 4
+        return h
+
+    def mk_ERA_biz(w, addr):
+        def h():
+            nonlocal A
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            A ^= M[ea]
+            return 4 + n
+        return h
+
+    def mk_ERA_bic(w, addr):
+        def h():
+            nonlocal A
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
                 n = INDIRECT
             A ^= M[ea]
             return 4 + n
@@ -884,6 +1380,74 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 4 + n
         return h
 
+    def mk_ADD_bz(w, addr):
+        def h():
+            nonlocal A, C
+            ea = ((P - 1) & 0o40000) | addr
+            m = M[ea]
+            r = A + m
+            C = (((A ^ r) & (m ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4
+        return h
+
+    def mk_ADD_bxz(w, addr):
+        def h():
+            nonlocal A, C
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            m = M[ea]
+            r = A + m
+            C = (((A ^ r) & (m ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4
+        return h
+
+    def mk_ADD_bxc(w, addr):
+        def h():
+            nonlocal A, C
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            m = M[ea]
+            r = A + m
+            C = (((A ^ r) & (m ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4
+        return h
+
+    def mk_ADD_biz(w, addr):
+        def h():
+            nonlocal A, C
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            m = M[ea]
+            r = A + m
+            C = (((A ^ r) & (m ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4 + n
+        return h
+
+    def mk_ADD_bic(w, addr):
+        def h():
+            nonlocal A, C
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            m = M[ea]
+            r = A + m
+            C = (((A ^ r) & (m ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4 + n
+        return h
+
     def mk_ADD_g(w, addr):
         def h():
             nonlocal A, C
@@ -942,6 +1506,54 @@ def build(cfg, M, bus, clock, devtab, ic):
                 ea, n = EA(w)
             else:
                 ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
+                n = INDIRECT
+            dpadd(ea, 1)
+            return 6 + n
+        return h
+
+    def mk_DAD_bz(w, addr):
+        def h():
+            ea = ((P - 1) & 0o40000) | addr
+            dpadd(ea, 1)
+            return 6
+        return h
+
+    def mk_DAD_bxz(w, addr):
+        def h():
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            dpadd(ea, 1)
+            return 6
+        return h
+
+    def mk_DAD_bxc(w, addr):
+        def h():
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            dpadd(ea, 1)
+            return 6
+        return h
+
+    def mk_DAD_biz(w, addr):
+        def h():
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            dpadd(ea, 1)
+            return 6 + n
+        return h
+
+    def mk_DAD_bic(w, addr):
+        def h():
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
                 n = INDIRECT
             dpadd(ea, 1)
             return 6 + n
@@ -1030,6 +1642,74 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 4 + n
         return h
 
+    def mk_SUB_bz(w, addr):
+        def h():
+            nonlocal A, C
+            ea = ((P - 1) & 0o40000) | addr
+            m = M[ea]
+            r = A - m
+            C = (((A ^ m) & (A ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4
+        return h
+
+    def mk_SUB_bxz(w, addr):
+        def h():
+            nonlocal A, C
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            m = M[ea]
+            r = A - m
+            C = (((A ^ m) & (A ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4
+        return h
+
+    def mk_SUB_bxc(w, addr):
+        def h():
+            nonlocal A, C
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            m = M[ea]
+            r = A - m
+            C = (((A ^ m) & (A ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4
+        return h
+
+    def mk_SUB_biz(w, addr):
+        def h():
+            nonlocal A, C
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            m = M[ea]
+            r = A - m
+            C = (((A ^ m) & (A ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4 + n
+        return h
+
+    def mk_SUB_bic(w, addr):
+        def h():
+            nonlocal A, C
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            m = M[ea]
+            r = A - m
+            C = (((A ^ m) & (A ^ r)) >> 15) & 1
+            A = r & 0xFFFF
+            return 4 + n
+        return h
+
     def mk_SUB_g(w, addr):
         def h():
             nonlocal A, C
@@ -1088,6 +1768,54 @@ def build(cfg, M, bus, clock, devtab, ic):
                 ea, n = EA(w)
             else:
                 ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
+                n = INDIRECT
+            dpadd(ea, -1)
+            return 6 + n
+        return h
+
+    def mk_DSB_bz(w, addr):
+        def h():
+            ea = ((P - 1) & 0o40000) | addr
+            dpadd(ea, -1)
+            return 6
+        return h
+
+    def mk_DSB_bxz(w, addr):
+        def h():
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            dpadd(ea, -1)
+            return 6
+        return h
+
+    def mk_DSB_bxc(w, addr):
+        def h():
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            dpadd(ea, -1)
+            return 6
+        return h
+
+    def mk_DSB_biz(w, addr):
+        def h():
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            dpadd(ea, -1)
+            return 6 + n
+        return h
+
+    def mk_DSB_bic(w, addr):
+        def h():
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
                 n = INDIRECT
             dpadd(ea, -1)
             return 6 + n
@@ -1183,6 +1911,89 @@ def build(cfg, M, bus, clock, devtab, ic):
                 ea, n = EA(w)
             else:
                 ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
+                n = INDIRECT
+            if ea & 0o37760:
+                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
+            P = (ea + 1) & pmask
+            return 6 + n
+        return h
+
+    def mk_JST_bz(w, addr):
+        def h():
+            nonlocal P
+            ea = ((P - 1) & 0o40000) | addr
+            if ea & 0o37760:
+                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
+            P = (ea + 1) & pmask
+            return 6
+        return h
+
+    def mk_JST_bxz(w, addr):
+        def h():
+            nonlocal P
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            if ea & 0o37760:
+                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
+            P = (ea + 1) & pmask
+            return 6
+        return h
+
+    def mk_JST_bxc(w, addr):
+        def h():
+            nonlocal P
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            if ea & 0o37760:
+                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
+            P = (ea + 1) & pmask
+            return 6
+        return h
+
+    def mk_JST_biz(w, addr):
+        def h():
+            nonlocal P
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            if ea & 0o37760:
+                M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, (M[ea] & jkeep) | (P & ~jkeep))
+            P = (ea + 1) & pmask
+            return 6 + n
+        return h
+
+    def mk_JST_bic(w, addr):
+        def h():
+            nonlocal P
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
                 n = INDIRECT
             if ea & 0o37760:
                 M[ea] = (M[ea] & jkeep) | (P & ~jkeep)
@@ -1318,6 +2129,99 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 6 + n
         return h
 
+    def mk_IRS_bz(w, addr):
+        def h():
+            nonlocal P
+            ea = ((P - 1) & 0o40000) | addr
+            v = (M[ea] + 1) & 0xFFFF
+            if ea & 0o37760:
+                M[ea] = v
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, v)
+            if not v:
+                P = (P + 1) & pmask
+            return 6
+        return h
+
+    def mk_IRS_bxz(w, addr):
+        def h():
+            nonlocal P
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            v = (M[ea] + 1) & 0xFFFF
+            if ea & 0o37760:
+                M[ea] = v
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, v)
+            if not v:
+                P = (P + 1) & pmask
+            return 6
+        return h
+
+    def mk_IRS_bxc(w, addr):
+        def h():
+            nonlocal P
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            v = (M[ea] + 1) & 0xFFFF
+            if ea & 0o37760:
+                M[ea] = v
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, v)
+            if not v:
+                P = (P + 1) & pmask
+            return 6
+        return h
+
+    def mk_IRS_biz(w, addr):
+        def h():
+            nonlocal P
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            v = (M[ea] + 1) & 0xFFFF
+            if ea & 0o37760:
+                M[ea] = v
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, v)
+            if not v:
+                P = (P + 1) & pmask
+            return 6 + n
+        return h
+
+    def mk_IRS_bic(w, addr):
+        def h():
+            nonlocal P
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            v = (M[ea] + 1) & 0xFFFF
+            if ea & 0o37760:
+                M[ea] = v
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, v)
+            if not v:
+                P = (P + 1) & pmask
+            return 6 + n
+        return h
+
     def mk_IRS_g(w, addr):
         def h():
             nonlocal P
@@ -1412,6 +2316,84 @@ def build(cfg, M, bus, clock, devtab, ic):
                 ea, n = EA(w)
             else:
                 ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
+                n = INDIRECT
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6 + n
+        return h
+
+    def mk_CAS_bz(w, addr):
+        def h():
+            nonlocal P
+            ea = ((P - 1) & 0o40000) | addr
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6
+        return h
+
+    def mk_CAS_bxz(w, addr):
+        def h():
+            nonlocal P
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6
+        return h
+
+    def mk_CAS_bxc(w, addr):
+        def h():
+            nonlocal P
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6
+        return h
+
+    def mk_CAS_biz(w, addr):
+        def h():
+            nonlocal P
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            a = A ^ 0x8000
+            m = M[ea] ^ 0x8000
+            if a == m:
+                P = (P + 1) & pmask
+            elif a < m:
+                P = (P + 2) & pmask
+            return 6 + n
+        return h
+
+    def mk_CAS_bic(w, addr):
+        def h():
+            nonlocal P
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
                 n = INDIRECT
             a = A ^ 0x8000
             m = M[ea] ^ 0x8000
@@ -1535,6 +2517,94 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 6 + n
         return h
 
+    def mk_IMA_bz(w, addr):
+        def h():
+            nonlocal A
+            ea = ((P - 1) & 0o40000) | addr
+            v = M[ea]
+            if ea & 0o37760:
+                M[ea] = A
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, A)
+            A = v
+            return 6
+        return h
+
+    def mk_IMA_bxz(w, addr):
+        def h():
+            nonlocal A
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            v = M[ea]
+            if ea & 0o37760:
+                M[ea] = A
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, A)
+            A = v
+            return 6
+        return h
+
+    def mk_IMA_bxc(w, addr):
+        def h():
+            nonlocal A
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            v = M[ea]
+            if ea & 0o37760:
+                M[ea] = A
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, A)
+            A = v
+            return 6
+        return h
+
+    def mk_IMA_biz(w, addr):
+        def h():
+            nonlocal A
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            v = M[ea]
+            if ea & 0o37760:
+                M[ea] = A
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, A)
+            A = v
+            return 6 + n
+        return h
+
+    def mk_IMA_bic(w, addr):
+        def h():
+            nonlocal A
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            v = M[ea]
+            if ea & 0o37760:
+                M[ea] = A
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, A)
+            A = v
+            return 6 + n
+        return h
+
     def mk_IMA_g(w, addr):
         def h():
             nonlocal A
@@ -1644,6 +2714,89 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 11 + n
         return h
 
+    def mk_MPY_bz(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = ((P - 1) & 0o40000) | addr
+            a = A - ((A & 0x8000) << 1)
+            m = M[ea]
+            m -= (m & 0x8000) << 1
+            p = a * m
+            A = (p >> 15) & 0xFFFF
+            B = p & 0x7FFF
+            SC = (B << 2) & 0o74
+            return 11
+        return h
+
+    def mk_MPY_bxz(w, addr):
+        def h():
+            nonlocal A, B, SC
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            a = A - ((A & 0x8000) << 1)
+            m = M[ea]
+            m -= (m & 0x8000) << 1
+            p = a * m
+            A = (p >> 15) & 0xFFFF
+            B = p & 0x7FFF
+            SC = (B << 2) & 0o74
+            return 11
+        return h
+
+    def mk_MPY_bxc(w, addr):
+        def h():
+            nonlocal A, B, SC
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            a = A - ((A & 0x8000) << 1)
+            m = M[ea]
+            m -= (m & 0x8000) << 1
+            p = a * m
+            A = (p >> 15) & 0xFFFF
+            B = p & 0x7FFF
+            SC = (B << 2) & 0o74
+            return 11
+        return h
+
+    def mk_MPY_biz(w, addr):
+        def h():
+            nonlocal A, B, SC
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            a = A - ((A & 0x8000) << 1)
+            m = M[ea]
+            m -= (m & 0x8000) << 1
+            p = a * m
+            A = (p >> 15) & 0xFFFF
+            B = p & 0x7FFF
+            SC = (B << 2) & 0o74
+            return 11 + n
+        return h
+
+    def mk_MPY_bic(w, addr):
+        def h():
+            nonlocal A, B, SC
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            a = A - ((A & 0x8000) << 1)
+            m = M[ea]
+            m -= (m & 0x8000) << 1
+            p = a * m
+            A = (p >> 15) & 0xFFFF
+            B = p & 0x7FFF
+            SC = (B << 2) & 0o74
+            return 11 + n
+        return h
+
     def mk_MPY_g(w, addr):
         def h():
             nonlocal A, B, SC
@@ -1705,6 +2858,54 @@ def build(cfg, M, bus, clock, devtab, ic):
                 ea, n = EA(w)
             else:
                 ea = (ea + M[0] if ea & 0x4000 else ea) & xmask
+                n = INDIRECT
+            extra = divide(M[ea])
+            return 2 + n + extra
+        return h
+
+    def mk_DIV_bz(w, addr):
+        def h():
+            ea = ((P - 1) & 0o40000) | addr
+            extra = divide(M[ea])
+            return 2 + extra
+        return h
+
+    def mk_DIV_bxz(w, addr):
+        def h():
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            extra = divide(M[ea])
+            return 2 + extra
+        return h
+
+    def mk_DIV_bxc(w, addr):
+        def h():
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            extra = divide(M[ea])
+            return 2 + extra
+        return h
+
+    def mk_DIV_biz(w, addr):
+        def h():
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            extra = divide(M[ea])
+            return 2 + n + extra
+        return h
+
+    def mk_DIV_bic(w, addr):
+        def h():
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
                 n = INDIRECT
             extra = divide(M[ea])
             return 2 + n + extra
@@ -1799,6 +3000,79 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 4 + n
         return h
 
+    def mk_STX_bz(w, addr):
+        def h():
+            ea = ((P - 1) & 0o40000) | addr
+            if ea & 0o37760:
+                M[ea] = M[0]
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, M[0])
+            return 4
+        return h
+
+    def mk_STX_bxz(w, addr):
+        def h():
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            if ea & 0o37760:
+                M[ea] = M[0]
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, M[0])
+            return 4
+        return h
+
+    def mk_STX_bxc(w, addr):
+        def h():
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            if ea & 0o37760:
+                M[ea] = M[0]
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, M[0])
+            return 4
+        return h
+
+    def mk_STX_biz(w, addr):
+        def h():
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            if ea & 0o37760:
+                M[ea] = M[0]
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, M[0])
+            return 4 + n
+        return h
+
+    def mk_STX_bic(w, addr):
+        def h():
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            if ea & 0o37760:
+                M[ea] = M[0]
+                if CF[ea]:
+                    inval(ea)
+            else:
+                write_low(ea, M[0])
+            return 4 + n
+        return h
+
     def mk_STX_g(w, addr):
         def h():
             ea, n = EA(w)
@@ -1881,6 +3155,69 @@ def build(cfg, M, bus, clock, devtab, ic):
             return 6 + n
         return h
 
+    def mk_LDX_bz(w, addr):
+        def h():
+            ea = ((P - 1) & 0o40000) | addr
+            v = M[ea]
+            M[0] = v
+            if big and not EXT:
+                M[(P - 1) & 0o40000] = v
+            return 6
+        return h
+
+    def mk_LDX_bxz(w, addr):
+        def h():
+            ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)
+            v = M[ea]
+            M[0] = v
+            if big and not EXT:
+                M[(P - 1) & 0o40000] = v
+            return 6
+        return h
+
+    def mk_LDX_bxc(w, addr):
+        def h():
+            y = ((P - 1) & 0o77000) | addr
+            ea = (y & 0o40000) | ((y + M[0]) & 0o37777)
+            v = M[ea]
+            M[0] = v
+            if big and not EXT:
+                M[(P - 1) & 0o40000] = v
+            return 6
+        return h
+
+    def mk_LDX_biz(w, addr):
+        def h():
+            y = ((P - 1) & 0o40000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            v = M[ea]
+            M[0] = v
+            if big and not EXT:
+                M[(P - 1) & 0o40000] = v
+            return 6 + n
+        return h
+
+    def mk_LDX_bic(w, addr):
+        def h():
+            y = ((P - 1) & 0o77000) | addr
+            ea = M[y]
+            if ea & 0x8000:
+                ea, n = EA(w)
+            else:
+                ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)
+                n = INDIRECT
+            v = M[ea]
+            M[0] = v
+            if big and not EXT:
+                M[(P - 1) & 0o40000] = v
+            return 6 + n
+        return h
+
     def mk_LDX_g(w, addr):
         def h():
             ea, n = EA(w)
@@ -1898,6 +3235,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("JMP", "xc"): mk_JMP_xc,
         ("JMP", "iz"): mk_JMP_iz,
         ("JMP", "ic"): mk_JMP_ic,
+        ("JMP", "bz"): mk_JMP_bz,
+        ("JMP", "bxz"): mk_JMP_bxz,
+        ("JMP", "bxc"): mk_JMP_bxc,
+        ("JMP", "biz"): mk_JMP_biz,
+        ("JMP", "bic"): mk_JMP_bic,
         ("JMP", "g"): mk_JMP_g,
         ("LDA", "z"): mk_LDA_z,
         ("LDA", "c"): mk_LDA_c,
@@ -1905,6 +3247,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("LDA", "xc"): mk_LDA_xc,
         ("LDA", "iz"): mk_LDA_iz,
         ("LDA", "ic"): mk_LDA_ic,
+        ("LDA", "bz"): mk_LDA_bz,
+        ("LDA", "bxz"): mk_LDA_bxz,
+        ("LDA", "bxc"): mk_LDA_bxc,
+        ("LDA", "biz"): mk_LDA_biz,
+        ("LDA", "bic"): mk_LDA_bic,
         ("LDA", "g"): mk_LDA_g,
         ("DLD", "z"): mk_DLD_z,
         ("DLD", "c"): mk_DLD_c,
@@ -1912,6 +3259,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("DLD", "xc"): mk_DLD_xc,
         ("DLD", "iz"): mk_DLD_iz,
         ("DLD", "ic"): mk_DLD_ic,
+        ("DLD", "bz"): mk_DLD_bz,
+        ("DLD", "bxz"): mk_DLD_bxz,
+        ("DLD", "bxc"): mk_DLD_bxc,
+        ("DLD", "biz"): mk_DLD_biz,
+        ("DLD", "bic"): mk_DLD_bic,
         ("DLD", "g"): mk_DLD_g,
         ("ANA", "z"): mk_ANA_z,
         ("ANA", "c"): mk_ANA_c,
@@ -1919,6 +3271,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("ANA", "xc"): mk_ANA_xc,
         ("ANA", "iz"): mk_ANA_iz,
         ("ANA", "ic"): mk_ANA_ic,
+        ("ANA", "bz"): mk_ANA_bz,
+        ("ANA", "bxz"): mk_ANA_bxz,
+        ("ANA", "bxc"): mk_ANA_bxc,
+        ("ANA", "biz"): mk_ANA_biz,
+        ("ANA", "bic"): mk_ANA_bic,
         ("ANA", "g"): mk_ANA_g,
         ("STA", "z"): mk_STA_z,
         ("STA", "c"): mk_STA_c,
@@ -1926,6 +3283,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("STA", "xc"): mk_STA_xc,
         ("STA", "iz"): mk_STA_iz,
         ("STA", "ic"): mk_STA_ic,
+        ("STA", "bz"): mk_STA_bz,
+        ("STA", "bxz"): mk_STA_bxz,
+        ("STA", "bxc"): mk_STA_bxc,
+        ("STA", "biz"): mk_STA_biz,
+        ("STA", "bic"): mk_STA_bic,
         ("STA", "g"): mk_STA_g,
         ("DST", "z"): mk_DST_z,
         ("DST", "c"): mk_DST_c,
@@ -1933,6 +3295,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("DST", "xc"): mk_DST_xc,
         ("DST", "iz"): mk_DST_iz,
         ("DST", "ic"): mk_DST_ic,
+        ("DST", "bz"): mk_DST_bz,
+        ("DST", "bxz"): mk_DST_bxz,
+        ("DST", "bxc"): mk_DST_bxc,
+        ("DST", "biz"): mk_DST_biz,
+        ("DST", "bic"): mk_DST_bic,
         ("DST", "g"): mk_DST_g,
         ("ERA", "z"): mk_ERA_z,
         ("ERA", "c"): mk_ERA_c,
@@ -1940,6 +3307,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("ERA", "xc"): mk_ERA_xc,
         ("ERA", "iz"): mk_ERA_iz,
         ("ERA", "ic"): mk_ERA_ic,
+        ("ERA", "bz"): mk_ERA_bz,
+        ("ERA", "bxz"): mk_ERA_bxz,
+        ("ERA", "bxc"): mk_ERA_bxc,
+        ("ERA", "biz"): mk_ERA_biz,
+        ("ERA", "bic"): mk_ERA_bic,
         ("ERA", "g"): mk_ERA_g,
         ("ADD", "z"): mk_ADD_z,
         ("ADD", "c"): mk_ADD_c,
@@ -1947,6 +3319,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("ADD", "xc"): mk_ADD_xc,
         ("ADD", "iz"): mk_ADD_iz,
         ("ADD", "ic"): mk_ADD_ic,
+        ("ADD", "bz"): mk_ADD_bz,
+        ("ADD", "bxz"): mk_ADD_bxz,
+        ("ADD", "bxc"): mk_ADD_bxc,
+        ("ADD", "biz"): mk_ADD_biz,
+        ("ADD", "bic"): mk_ADD_bic,
         ("ADD", "g"): mk_ADD_g,
         ("DAD", "z"): mk_DAD_z,
         ("DAD", "c"): mk_DAD_c,
@@ -1954,6 +3331,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("DAD", "xc"): mk_DAD_xc,
         ("DAD", "iz"): mk_DAD_iz,
         ("DAD", "ic"): mk_DAD_ic,
+        ("DAD", "bz"): mk_DAD_bz,
+        ("DAD", "bxz"): mk_DAD_bxz,
+        ("DAD", "bxc"): mk_DAD_bxc,
+        ("DAD", "biz"): mk_DAD_biz,
+        ("DAD", "bic"): mk_DAD_bic,
         ("DAD", "g"): mk_DAD_g,
         ("SUB", "z"): mk_SUB_z,
         ("SUB", "c"): mk_SUB_c,
@@ -1961,6 +3343,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("SUB", "xc"): mk_SUB_xc,
         ("SUB", "iz"): mk_SUB_iz,
         ("SUB", "ic"): mk_SUB_ic,
+        ("SUB", "bz"): mk_SUB_bz,
+        ("SUB", "bxz"): mk_SUB_bxz,
+        ("SUB", "bxc"): mk_SUB_bxc,
+        ("SUB", "biz"): mk_SUB_biz,
+        ("SUB", "bic"): mk_SUB_bic,
         ("SUB", "g"): mk_SUB_g,
         ("DSB", "z"): mk_DSB_z,
         ("DSB", "c"): mk_DSB_c,
@@ -1968,6 +3355,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("DSB", "xc"): mk_DSB_xc,
         ("DSB", "iz"): mk_DSB_iz,
         ("DSB", "ic"): mk_DSB_ic,
+        ("DSB", "bz"): mk_DSB_bz,
+        ("DSB", "bxz"): mk_DSB_bxz,
+        ("DSB", "bxc"): mk_DSB_bxc,
+        ("DSB", "biz"): mk_DSB_biz,
+        ("DSB", "bic"): mk_DSB_bic,
         ("DSB", "g"): mk_DSB_g,
         ("JST", "z"): mk_JST_z,
         ("JST", "c"): mk_JST_c,
@@ -1975,6 +3367,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("JST", "xc"): mk_JST_xc,
         ("JST", "iz"): mk_JST_iz,
         ("JST", "ic"): mk_JST_ic,
+        ("JST", "bz"): mk_JST_bz,
+        ("JST", "bxz"): mk_JST_bxz,
+        ("JST", "bxc"): mk_JST_bxc,
+        ("JST", "biz"): mk_JST_biz,
+        ("JST", "bic"): mk_JST_bic,
         ("JST", "g"): mk_JST_g,
         ("IRS", "z"): mk_IRS_z,
         ("IRS", "c"): mk_IRS_c,
@@ -1982,6 +3379,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("IRS", "xc"): mk_IRS_xc,
         ("IRS", "iz"): mk_IRS_iz,
         ("IRS", "ic"): mk_IRS_ic,
+        ("IRS", "bz"): mk_IRS_bz,
+        ("IRS", "bxz"): mk_IRS_bxz,
+        ("IRS", "bxc"): mk_IRS_bxc,
+        ("IRS", "biz"): mk_IRS_biz,
+        ("IRS", "bic"): mk_IRS_bic,
         ("IRS", "g"): mk_IRS_g,
         ("CAS", "z"): mk_CAS_z,
         ("CAS", "c"): mk_CAS_c,
@@ -1989,6 +3391,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("CAS", "xc"): mk_CAS_xc,
         ("CAS", "iz"): mk_CAS_iz,
         ("CAS", "ic"): mk_CAS_ic,
+        ("CAS", "bz"): mk_CAS_bz,
+        ("CAS", "bxz"): mk_CAS_bxz,
+        ("CAS", "bxc"): mk_CAS_bxc,
+        ("CAS", "biz"): mk_CAS_biz,
+        ("CAS", "bic"): mk_CAS_bic,
         ("CAS", "g"): mk_CAS_g,
         ("IMA", "z"): mk_IMA_z,
         ("IMA", "c"): mk_IMA_c,
@@ -1996,6 +3403,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("IMA", "xc"): mk_IMA_xc,
         ("IMA", "iz"): mk_IMA_iz,
         ("IMA", "ic"): mk_IMA_ic,
+        ("IMA", "bz"): mk_IMA_bz,
+        ("IMA", "bxz"): mk_IMA_bxz,
+        ("IMA", "bxc"): mk_IMA_bxc,
+        ("IMA", "biz"): mk_IMA_biz,
+        ("IMA", "bic"): mk_IMA_bic,
         ("IMA", "g"): mk_IMA_g,
         ("MPY", "z"): mk_MPY_z,
         ("MPY", "c"): mk_MPY_c,
@@ -2003,6 +3415,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("MPY", "xc"): mk_MPY_xc,
         ("MPY", "iz"): mk_MPY_iz,
         ("MPY", "ic"): mk_MPY_ic,
+        ("MPY", "bz"): mk_MPY_bz,
+        ("MPY", "bxz"): mk_MPY_bxz,
+        ("MPY", "bxc"): mk_MPY_bxc,
+        ("MPY", "biz"): mk_MPY_biz,
+        ("MPY", "bic"): mk_MPY_bic,
         ("MPY", "g"): mk_MPY_g,
         ("DIV", "z"): mk_DIV_z,
         ("DIV", "c"): mk_DIV_c,
@@ -2010,6 +3427,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("DIV", "xc"): mk_DIV_xc,
         ("DIV", "iz"): mk_DIV_iz,
         ("DIV", "ic"): mk_DIV_ic,
+        ("DIV", "bz"): mk_DIV_bz,
+        ("DIV", "bxz"): mk_DIV_bxz,
+        ("DIV", "bxc"): mk_DIV_bxc,
+        ("DIV", "biz"): mk_DIV_biz,
+        ("DIV", "bic"): mk_DIV_bic,
         ("DIV", "g"): mk_DIV_g,
         ("STX", "z"): mk_STX_z,
         ("STX", "c"): mk_STX_c,
@@ -2017,6 +3439,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("STX", "xc"): mk_STX_xc,
         ("STX", "iz"): mk_STX_iz,
         ("STX", "ic"): mk_STX_ic,
+        ("STX", "bz"): mk_STX_bz,
+        ("STX", "bxz"): mk_STX_bxz,
+        ("STX", "bxc"): mk_STX_bxc,
+        ("STX", "biz"): mk_STX_biz,
+        ("STX", "bic"): mk_STX_bic,
         ("STX", "g"): mk_STX_g,
         ("LDX", "z"): mk_LDX_z,
         ("LDX", "c"): mk_LDX_c,
@@ -2024,6 +3451,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         ("LDX", "xc"): mk_LDX_xc,
         ("LDX", "iz"): mk_LDX_iz,
         ("LDX", "ic"): mk_LDX_ic,
+        ("LDX", "bz"): mk_LDX_bz,
+        ("LDX", "bxz"): mk_LDX_bxz,
+        ("LDX", "bxc"): mk_LDX_bxc,
+        ("LDX", "biz"): mk_LDX_biz,
+        ("LDX", "bic"): mk_LDX_bic,
         ("LDX", "g"): mk_LDX_g,
     }
     DP_OF = {"LDA": "DLD", "STA": "DST", "ADD": "DAD", "SUB": "DSB"}
@@ -2041,9 +3473,17 @@ def build(cfg, M, bus, clock, devtab, ic):
             return illegal(w)
         if DP and name in DP_OF:
             name = DP_OF[name]
-        if w & 0x8000 and not (w & 0x4000 or EXT or big):
+        cur = w & 0o1000
+        if big and not EXT:
+            if w & 0x8000:
+                mode = "g" if w & 0x4000 else "bic" if cur else "biz"
+            elif w & 0x4000:
+                mode = "bxc" if cur else "bxz"
+            else:
+                mode = "c" if cur else "bz"
+        elif w & 0x8000 and not (w & 0x4000 or EXT):
             mode = "ic" if w & 0o1000 else "iz"
-        elif w & 0x8000 or (big and not EXT and (w & 0x4000 or not w & 0o1000)):
+        elif w & 0x8000:
             mode = "g"
         elif w & 0x4000:
             mode = "xc" if w & 0o1000 else "xz"
@@ -2577,23 +4017,26 @@ def build(cfg, M, bus, clock, devtab, ic):
         return h
 
     def retable():
-        nonlocal T, stop, xmask, BT, NOBLK
-        xmask = pmask & (0o77777 if EXT else 0o37777)
-        key = (EXT, DP, ext_off)
-        t = tables.get(key)
-        if t is None:
-            t = tables[key] = [None] * 65536
-        T = t
+        """The handler and block tables and the index mask of the mode just entered
+        (DBL/SGL switch modes often: looked up, made once)."""
+        nonlocal T, xmask, BT
+        mode = tables.get((EXT, DP, ext_off)) or new_mode()
+        T, BT, xmask = mode
+        # (the inner loop reads T and BT afresh at every instruction: no need to stop)
+
+    def new_mode():
+        nonlocal NOBLK
         # blocks are translated in each mode, not while leaving extended mode
         if use_blocks and not ext_off:
-            BT = BT_OF.get((EXT, DP))
-            if BT is None:
-                BT = BT_OF[(EXT, DP)] = [unk] * size
+            bt = BT_OF.get((EXT, DP))
+            if bt is None:
+                bt = BT_OF[(EXT, DP)] = [unk] * size
         else:
             if NOBLK is None:
                 NOBLK = [None] * size
-            BT = NOBLK
-        # (the inner loop reads T and BT afresh at every instruction: no need to stop)
+            bt = NOBLK
+        mode = tables[(EXT, DP, ext_off)] = ([None] * 65536, bt, pmask & (0o77777 if EXT else 0o37777))
+        return mode
 
     # ------------------------------------------------------------- blocks
     DP_NAMES = {dp: sp for sp, dp in DP_OF.items()}
@@ -2661,7 +4104,7 @@ def build(cfg, M, bus, clock, devtab, ic):
         r = translated.get(key, False)
         mach = MACH[(EXT, DP)]
         if r is False:
-            r = BLK.translate(p, dict(zip(range(p, end), key[-1])), classify, mach)
+            r = BLK.translate(p, dict(zip(range(p, end), key[-1])), classify, mach, seen)
             if r is not None:
                 r = r[0], r[1][1] - p
             if len(translated) > 1 << 14:
@@ -2678,6 +4121,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         watch(i, p, p + length)
         BE[i] = EP
         return fn
+
+    def seen(a):
+        """How often the word at ``a`` has run, roughly: the times it was reached
+        while no block started there (up to HOT), HOT once one does or failed to."""
+        return heat[a + MACH[(EXT, DP)].base] if BT[a] is unk else HOT
 
     def watch(i, lo, hi):
         """Block ``i`` was made from the words lo..hi-1: a store there drops it."""

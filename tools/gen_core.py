@@ -74,9 +74,20 @@ EA_PREFIX = {
           "    ea = (ea + M[0] if ea & 0x4000 else ea) & xmask\n    n = INDIRECT",
     "ic": "ea = M[((P - 1) & 0o77000) | addr]\nif ea & 0x8000:\n    ea, n = EA(w)\nelse:\n"
           "    ea = (ea + M[0] if ea & 0x4000 else ea) & xmask\n    n = INDIRECT",
+    # a 32K memory, not extended: a sector-0 operand is in the bank of P - 1, and
+    # indexing and indirection stay in the bank of the address they start from
+    "bz": "ea = ((P - 1) & 0o40000) | addr",
+    "bxz": "ea = ((P - 1) & 0o40000) | ((addr + M[0]) & 0o37777)",
+    "bxc": "y = ((P - 1) & 0o77000) | addr\nea = (y & 0o40000) | ((y + M[0]) & 0o37777)",
+    "biz": "y = ((P - 1) & 0o40000) | addr\nea = M[y]\nif ea & 0x8000:\n    ea, n = EA(w)\n"
+           "else:\n    ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)\n"
+           "    n = INDIRECT",
+    "bic": "y = ((P - 1) & 0o77000) | addr\nea = M[y]\nif ea & 0x8000:\n    ea, n = EA(w)\n"
+           "else:\n    ea = (y & 0o40000) | ((ea + M[0] if ea & 0x4000 else ea) & 0o37777)\n"
+           "    n = INDIRECT",
     "g": "ea, n = EA(w)",                               # indirect (any depth)
 }
-MODES_WITH_N = ("iz", "ic", "g")
+MODES_WITH_N = ("iz", "ic", "biz", "bic", "g")
 
 
 def cost_of(name: str) -> int:
