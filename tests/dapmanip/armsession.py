@@ -31,8 +31,8 @@ from tools.arm import attach_arm  # noqa: E402
 #: the library, the tables and the manipulator routines, in the order that needs the
 #: fewest intersector links (the sector-0 link table must stay below the work areas:
 #: dap_src/README.md's map)
-LIBS = ("tables/install.dap", "manip/obst.dap", "manip/hand.dap", "lib/tty.dap",
-        "lib/arith.dap", "manip/manio.dap", "tables/grid.dap")
+LIBS = ("tables/install.dap", "manip/obst.dap", "manip/manio.dap", "lib/tty.dap",
+        "manip/hand.dap", "tables/grid.dap", "lib/arith.dap")
 
 
 class MeteredPlant(ServoPlant):
