@@ -268,8 +268,8 @@ def dap_grid_words() -> dict[str, list[int]]:
 
 def _half_width() -> int:
     """The zero flag is exactly |EP - SP| more than this many grid steps (limbs
-    closer than the least relative angle): the DAP table holds only the entries
-    inside, row by row."""
+    closer than the least relative angle): GRID flags the entries outside without
+    reading a table."""
     w = max(abs(j - i - SP_OFFSET) for k, e in enumerate(CONSTRAINTS) if e is not None
             for i, j in [divmod(k, N_EP)])
     assert all((e is None) == (abs(j - i - SP_OFFSET) > w)

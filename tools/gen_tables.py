@@ -269,7 +269,7 @@ def generate_grid() -> str:
                 assert not name, "CTED's first word is read"
                 cards.append(_card(*single))
             else:
-                cards.append(_card(name, "OCT", f"{C.to_pattern(H._signed(e)):o}",
+                cards.append(_card(name, "OCT", f"{C.to_pattern(words[lab][j]):o}",
                                    f"EP {ep:g} WP {e[0]}..{e[1]}"))
     cards += [_card(*single) for single in singles]
     return _deck(cards)

@@ -99,6 +99,17 @@ def test_constraint_table_follows_the_stated_rules():
     assert narrowed
 
 
+def test_the_two_columns_give_back_the_whole_constraint_table():
+    """GRID's reading of CTAB and CTED (dap_src/README.md): outside row i's band the
+    zero flag, at its ends CTED's entry for the EP, inside CTAB's."""
+    inner, ends = H.CONSTRAINT_COLUMNS
+    for k, entry in enumerate(H.CONSTRAINTS):
+        i, j = divmod(k, H.N_EP)
+        lo, hi = H.band_ends(i)
+        read = None if not lo <= j <= hi else (ends if j in (lo, hi) else inner)[j]
+        assert read == entry, (H.GRID_SP[i], H.GRID_EP[j])
+
+
 @pytest.mark.parametrize("r,isr,want", [
     (10, 0, 10), (350, 0, -10), (-170, 170, 190), (170, -170, 170),
     (0, 500, 360), (180, 0, 180), (-180, 0, 180), (90, 530, 450), (-90, -175, -90)])
