@@ -36,6 +36,7 @@ B_COST = {name: ISA.FETCH + extra for name, extra in ISA.GENERIC_B.values()}
 HOT = 32                # a block is translated the 32nd time its start is reached
 WR_MAX = 8              # a word stored into under blocks this often is interpreted
 SHIFT_MEMO = 4096       # results a shift word remembers
+COUNTED_MARGIN = 8      # an instruction-counted run's last instructions: interpreted
 _BLOCK_CODE = {}        # block source -> code object, shared by every machine built
 
 
@@ -180,7 +181,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             if ea == P_at and skip_ok:
                 span = stop - cyc
                 if span > 2:
-                    ic[0] += span // 2
+                    ic[0] += (span - 1) // 2
                     return -(-span // 2) * 2
             return 2
         return h
@@ -194,7 +195,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             if ea == P_at and skip_ok:
                 span = stop - cyc
                 if span > 2:
-                    ic[0] += span // 2
+                    ic[0] += (span - 1) // 2
                     return -(-span // 2) * 2
             return 2
         return h
@@ -208,7 +209,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             if ea == P_at and skip_ok:
                 span = stop - cyc
                 if span > 2:
-                    ic[0] += span // 2
+                    ic[0] += (span - 1) // 2
                     return -(-span // 2) * 2
             return 2
         return h
@@ -222,7 +223,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             if ea == P_at and skip_ok:
                 span = stop - cyc
                 if span > 2:
-                    ic[0] += span // 2
+                    ic[0] += (span - 1) // 2
                     return -(-span // 2) * 2
             return 2
         return h
@@ -241,7 +242,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             if ea == P_at and skip_ok:
                 span = stop - cyc
                 if span > 2:
-                    ic[0] += span // 2
+                    ic[0] += (span - 1) // 2
                     return -(-span // 2) * 2
             return 2 + n
         return h
@@ -260,7 +261,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             if ea == P_at and skip_ok:
                 span = stop - cyc
                 if span > 2:
-                    ic[0] += span // 2
+                    ic[0] += (span - 1) // 2
                     return -(-span // 2) * 2
             return 2 + n
         return h
@@ -274,7 +275,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             if ea == P_at and skip_ok:
                 span = stop - cyc
                 if span > 2:
-                    ic[0] += span // 2
+                    ic[0] += (span - 1) // 2
                     return -(-span // 2) * 2
             return 2
         return h
@@ -288,7 +289,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             if ea == P_at and skip_ok:
                 span = stop - cyc
                 if span > 2:
-                    ic[0] += span // 2
+                    ic[0] += (span - 1) // 2
                     return -(-span // 2) * 2
             return 2
         return h
@@ -303,7 +304,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             if ea == P_at and skip_ok:
                 span = stop - cyc
                 if span > 2:
-                    ic[0] += span // 2
+                    ic[0] += (span - 1) // 2
                     return -(-span // 2) * 2
             return 2
         return h
@@ -323,7 +324,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             if ea == P_at and skip_ok:
                 span = stop - cyc
                 if span > 2:
-                    ic[0] += span // 2
+                    ic[0] += (span - 1) // 2
                     return -(-span // 2) * 2
             return 2 + n
         return h
@@ -343,7 +344,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             if ea == P_at and skip_ok:
                 span = stop - cyc
                 if span > 2:
-                    ic[0] += span // 2
+                    ic[0] += (span - 1) // 2
                     return -(-span // 2) * 2
             return 2 + n
         return h
@@ -357,7 +358,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             if ea == P_at and skip_ok:
                 span = stop - cyc
                 if span > 2:
-                    ic[0] += span // 2
+                    ic[0] += (span - 1) // 2
                     return -(-span // 2) * 2
             return 2 + n
         return h
@@ -4187,8 +4188,8 @@ def build(cfg, M, bus, clock, devtab, ic):
         ic[0] += count
 
     def inner_counted(n):
-        """At most ``n`` instructions, interpreted, with no loop skipped (a skip would
-        count past ``n``): the machine an instruction-counted run has always had."""
+        """At most ``n`` instructions, interpreted, with no loop skipped (a skip could
+        count past ``n``): the last few of an instruction-counted run (run())."""
         nonlocal P, cyc, skip_ok
         keep = skip_ok
         skip_ok = False
@@ -4241,6 +4242,7 @@ def build(cfg, M, bus, clock, devtab, ic):
         if T is None:
             retable()
         slow = bool(bps) or tracer is not None
+        counted = max_instr is not None
         first = True            # a breakpoint at the starting P does not stop at once
         while True:
             if clock.next_time <= cyc:
@@ -4264,20 +4266,29 @@ def build(cfg, M, bus, clock, devtab, ic):
             if PI and enb == 0 and (bus.requests & mask or start_req):
                 interrupt()
                 continue
+            whole = not counted     # blocks and skips (inner), or inner_counted
             if enb == 1:
                 enb = 2
                 stop = cyc + 1
-            elif max_instr is not None and slow:
+            elif counted and slow:
                 stop = min(cyc + 1, limit)
             else:
                 stop = min(limit, clock.next_time)
-                if wl_hit >= 0 and max_instr is None:
-                    wait_loop(stop)
+                if not counted:
+                    if wl_hit >= 0:
+                        wait_loop(stop)
+                elif skip_ok and max_instr - ic[0] > COUNTED_MARGIN:
+                    # blocks and the loop skips, up to a time that fewer instructions
+                    # than are left fit in (none costs less than a fetch; a skip ends
+                    # at most one past its stop): the run still ends after exactly
+                    # max_instr, one round at a time
+                    stop = min(stop, cyc + ISA.FETCH * (max_instr - ic[0] - COUNTED_MARGIN))
+                    whole = True
             if slow:
                 inner_slow(bps, tracer, first)
                 if halted and reason.startswith("breakpoint"):
                     break
-            elif max_instr is not None:
+            elif not whole:
                 inner_counted(max_instr - ic[0])
             else:
                 inner()

@@ -28,7 +28,7 @@ END = "    # --- END GENERATED\n"
 # COST is the handler's own cost.
 MR_BODIES = {
     "JMP": ("P", "P = ea\nif ea == P_at and skip_ok:\n    span = stop - cyc\n"
-                 "    if span > COST:\n        ic[0] += span // COST\n"
+                 "    if span > COST:\n        ic[0] += (span - 1) // COST\n"
                  "        return -(-span // COST) * COST"),
     "LDA": ("A", "A = M[ea]"),
     "ANA": ("A", "A &= M[ea]"),

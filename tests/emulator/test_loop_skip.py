@@ -76,7 +76,7 @@ def key_loop(base):
 
 
 def run(model, program, start, *, skip, irq_at=None, ready_at=None, count=0,
-        limit=None, breakpoints=()):
+        limit=None, breakpoints=(), max_instructions=None):
     m = Machine(model, idle_skip=skip)
     dev = m.bus.attach(Timed(irq_at, ready_at), 0o30)
     # interrupt handler: '63 -> '500; count in '600, clear the request, ENB, return
@@ -88,7 +88,7 @@ def run(model, program, start, *, skip, irq_at=None, ready_at=None, count=0,
     # mask in the device, interrupts on, then the loop
     m.deposit(0o40, [LDA | 0o71, SMK, ENB, JMP | IND | 0o72])
     m.cpu.p = 0o40
-    reason = m.cpu.run(limit, breakpoints=breakpoints)
+    reason = m.cpu.run(limit, breakpoints=breakpoints, max_instructions=max_instructions)
     return dict(reason=reason, cycles=m.cpu.cycles, instructions=m.cpu.instructions,
                 memory=list(m.memory), registers=m.cpu.registers(), ocps=dev.ocps)
 
@@ -139,6 +139,35 @@ def test_counted_loop_breakpoint_is_hit(shape):
     program, start = COUNTED[shape]
     r = same_both_ways("ddp116", program, start, count=1135, breakpoints={start + 3})
     assert r["reason"].startswith("breakpoint")
+
+
+WAITS = dict(COUNTED, **{
+    "SKS / JMP *-1": ({0o1000: [sks(1, 0o30), JMP | CUR | 0, HLT]}, 0o1000),
+    "JMP * (until the interrupt)": ({0o1000: [JMP | CUR | 0, HLT]}, 0o1000),
+})
+
+
+@pytest.mark.parametrize("shape", sorted(WAITS))
+@pytest.mark.parametrize("limit,irq_at", [(3000, None), (3001, None), (3002, None),
+                                          (3003, None), (3100, 3001), (3100, 3002)])
+def test_wait_stopped_by_the_limit_or_an_interrupt(shape, limit, irq_at):
+    """The time and the instruction count where a wait is cut, at an odd or even
+    number of half-cycles into it (JMP * counted its turns one too many there)."""
+    program, start = WAITS[shape]
+    same_both_ways("h316", program, start, count=60000, irq_at=irq_at, limit=limit)
+
+
+@pytest.mark.parametrize("shape", sorted(WAITS))
+@pytest.mark.parametrize("n", [1, 5, 6, 7, 8, 20, 21, 100, 101, 1001, 1002, 1003, 2270, 2271,
+                               2272, 2273, 2280, 40_000])
+def test_instruction_limit_inside_a_skipped_loop(shape, n):
+    """A run of at most ``n`` instructions (a loader's max_instructions) skips loops
+    only over fewer instructions than are left: it stops after exactly ``n``, at the
+    machine the interpreter reaches, the limit inside a loop included."""
+    program, start = WAITS[shape]
+    r = same_both_ways("h316", program, start, count=1135, irq_at=3001, ready_at=2003,
+                       max_instructions=n)
+    assert r["instructions"] == n or r["reason"] == "HLT"
 
 
 @pytest.mark.parametrize("model", ["ddp116", "h316"])
