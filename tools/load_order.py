@@ -1,7 +1,7 @@
 """Find the load order of the control program that needs the fewest sector-0 links.
 
     python3 -m tools.load_order            # search from DEFAULT_PROGRAM, print the best
-    python3 -m tools.load_order --check    # exit 1 if a single move beats DEFAULT_PROGRAM
+    python3 -m tools.load_order --check    # exit 1 if one move or swap beats DEFAULT_PROGRAM
 
 An instruction reaches its own sector or sector 0 directly; any other target costs a
 word of the link table (dap_src/README.md, "Layout and the sector-0 map"), and those
@@ -23,6 +23,7 @@ from pathlib import Path
 
 from assembler import linker
 from assembler.build import assemble_each
+from assembler.objtape_read import read_object_tape
 from tools.boot import DEFAULT_PROGRAM, ROOT
 
 INFEASIBLE = 10 ** 6
@@ -60,7 +61,7 @@ class Orders:
         for p, r in zip(self.paths, results):
             if r.errors:
                 raise SystemExit(f"{p}: {r.errors[0]}")
-        self.tapes = {p: linker.read_object_tape(bytes(r.object))   # parsed once
+        self.tapes = {p: read_object_tape(bytes(r.object))   # parsed once
                       for p, r in zip(self.paths, results)}
         self.cache: dict[tuple, int] = {}
 
