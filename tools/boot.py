@@ -36,9 +36,9 @@ ROOT = Path(__file__).resolve().parents[1]
 #: so that an installed ddp116 finds it.
 DEFAULT_PROGRAM = [source(p) for p in (
     "exec/ttyx.dap", "cmds/move.dap", "lib/arith.dap", "cmds/iref.dap",
-    "cmds/modes.dap", "manip/obst.dap", "lib/tty.dap", "tables/install.dap",
-    "cmds/grip.dap", "manip/manio.dap", "cmds/hvar.dap", "tables/grid.dap",
-    "manip/hand.dap", "cmds/punch.dap", "exec/autox.dap", "cmds/type.dap")]
+    "cmds/modes.dap", "manip/manio.dap", "manip/hand.dap", "tables/install.dap",
+    "cmds/punch.dap", "exec/autox.dap", "cmds/grip.dap", "lib/tty.dap", "cmds/hvar.dap",
+    "cmds/type.dap", "manip/obst.dap", "tables/grid.dap")]
 
 SOURCE_TYPES = (".dap", ".asm", ".src")
 OBJECT_TYPES = (".obj",)

@@ -100,8 +100,8 @@ def test_sector0_work_areas_are_disjoint_and_clear_of_the_links():
 def test_program_fits_the_budget():
     # the 1967 program with everything (the AUTO Exec and part 2 included) took about
     # 5,000 of the 8,192 words (Appendix III): the whole program as boot links it,
-    # sector-0 links included (common work areas are not loaded); 4,749 today (4,627
-    # loaded + 122 links; main before the budget work 5,820 with 311 links)
+    # sector-0 links included (common work areas are not loaded); 4,744 today (4,623
+    # loaded + 121 links; main before the budget work 5,820 with 311 links)
     from emulator.machine import Machine
     from tools.boot import DEFAULT_PROGRAM, assemble_sources
     image, _ = assemble_sources(list(DEFAULT_PROGRAM), Machine("ddp116"))
