@@ -106,3 +106,7 @@ def test_program_fits_the_budget():
     from tools.boot import DEFAULT_PROGRAM, assemble_sources
     image, _ = assemble_sources(list(DEFAULT_PROGRAM), Machine("ddp116"))
     assert len(image.words) <= 5000
+    # counted the strict way too: the core each subprogram occupies, its reserved
+    # (BSS) areas included, plus the links (4,816 today: 4,695 + 121)
+    occupied = sum(s.end - s.base for s in image.subprograms) + len(image.links)
+    assert occupied <= 5000
