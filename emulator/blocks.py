@@ -395,7 +395,8 @@ def translate(start, words, classify, mach, seen=lambda a: 0):
             out.acc += kind[2]; out.n += 1
             last_at = at
         elif kind[0] == "call":               # a fixed-cost handler, called as it is
-            out.emit(f"T[{w}]()")
+            # (decoded on first use: the translation may be another machine's)
+            out.emit(f"(T[{w}] or decode_into({w}))()")
             out.acc += kind[2]; out.n += 1
             last_at = at
         else:

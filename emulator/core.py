@@ -34,10 +34,12 @@ OPR_COST = ISA.FETCH + ISA.OPERATE_EXTRA
 JMP_COST = ISA.FETCH + ISA.MR[0o01][1]
 B_COST = {name: ISA.FETCH + extra for name, extra in ISA.GENERIC_B.values()}
 HOT = 32                # a block is translated the 32nd time its start is reached
+HOT_KNOWN = 4           # or the 4th, if this kind of machine has translated it before
 WR_MAX = 8              # a word stored into under blocks this often is interpreted
 SHIFT_MEMO = 4096       # results a shift word remembers
 COUNTED_MARGIN = 8      # an instruction-counted run's last instructions: interpreted
 _BLOCK_CODE = {}        # block source -> code object, shared by every machine built
+_TRANSLATED = {}        # machine kind -> build()'s translated: shared the same way
 
 
 def _compile_block(src):
@@ -95,8 +97,9 @@ def build(cfg, M, bus, clock, devtab, ic):
     heat = bytearray(4 * size)
     spans = {}; bwords = {}; cover = {}
     # (mode, where the start is in its sector, the words it saw...) -> what
-    # blocks.translate made of them (the same at any place: blocks.place)
-    translated = {}
+    # blocks.translate made of them (the same at any place: blocks.place), for every
+    # machine of this model, memory size and illegal-word policy in the process
+    translated = _TRANSLATED.setdefault((model.name, size, cfg.illegal), {})
     ilog = None             # a list: (half-cycle, P) of every interrupt taken, for tests
 
     # ---------------------------------------------------------------- addressing
@@ -4082,7 +4085,7 @@ def build(cfg, M, bus, clock, devtab, ic):
         p = P
         i = p + MACH[(EXT, DP)].base
         h = heat[i] + 1
-        if h < HOT:
+        if h < HOT and (h != HOT_KNOWN or block_key(p)[0] not in translated):
             heat[i] = h
             return step1()
         b = make_block(p, i)
@@ -4090,7 +4093,9 @@ def build(cfg, M, bus, clock, devtab, ic):
         if b is None:
             step1()
 
-    def make_block(p, i):
+    def block_key(p):
+        """What a block at ``p`` is translated from, as the key of ``translated``,
+        and the end of the words it may cover."""
         end = min(p + BLK.MAX_LEN + 2, size)
         for x in range(p, end):
             # a word the program keeps changing is interpreted; a bank's low words
@@ -4100,8 +4105,11 @@ def build(cfg, M, bus, clock, devtab, ic):
                 break
         # what the translation depends on besides the words: the start's place in
         # its sector, its bank, whether its sector is a bank's first, the memory's end
-        key = (EXT, DP, p & 0o777, p & 0o40000, not p & 0o37000,
-               p + BLK.MAX_LEN + 4 >= size, tuple(M[p:end]))
+        return (EXT, DP, p & 0o777, p & 0o40000, not p & 0o37000,
+                p + BLK.MAX_LEN + 4 >= size, tuple(M[p:end])), end
+
+    def make_block(p, i):
+        key, end = block_key(p)
         r = translated.get(key, False)
         mach = MACH[(EXT, DP)]
         if r is False:

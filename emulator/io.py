@@ -31,11 +31,12 @@ class Device:
     def start_timer(self, delay: int, callback, name: str = "") -> None:
         """Call ``callback`` ``delay`` half-cycles from now (replacing a pending one)."""
         self.stop_timer()
+        self._on_timer = callback
+        self._event = self.clock.after(delay, self._timer_fired, name or self.name)
 
-        def fire():
-            self._event = None
-            callback()
-        self._event = self.clock.after(delay, fire, name or self.name)
+    def _timer_fired(self):
+        self._event = None
+        self._on_timer()
 
     def stop_timer(self) -> None:
         if self._event is not None:

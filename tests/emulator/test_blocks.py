@@ -346,3 +346,27 @@ def test_copies_of_code_compile_once():
     before = len(core._BLOCK_CODE)
     copies("ddp116", None, False, [0o2200, 0o3200, 0o5200, 0o6200], True)
     assert len(core._BLOCK_CODE) == before
+
+
+def test_a_second_machine_runs_the_first_ones_blocks(monkeypatch):
+    """Translations are shared by machines of one kind (core._TRANSLATED) and placed
+    from the 4th visit (core.HOT_KNOWN): a second machine runs the first one's block,
+    whose shift the first one ran and it has not yet (its handler table starts
+    empty), as the interpreter runs the program."""
+    from emulator import core
+    monkeypatch.setattr(core, "HOT", 32)
+    LGR1 = 0o040000 | 0o4 << 6 | 0o77          # LGR 1
+    NOP = 0o101000
+    code = [LDA | 0o200, SZE, JMP | CUR | 0o6, LGR1, IRS | 0o201, JMP | CUR | 0,
+            IRS | 0o200, NOP, JMP | CUR | 0]
+
+    def run_it(blocks, first_zero):
+        m = Machine("h316", memory_words=32768, blocks=blocks)
+        m.deposit(0o1000, code)
+        m.deposit(0o200, [0 if first_zero else (-10) & 0xFFFF, (-100) & 0xFFFF])
+        m.cpu.p = 0o1000
+        reason = m.cpu.run(40_000)
+        return reason, m.cpu.cycles, m.cpu.instructions, m.cpu.registers(), list(m.memory)
+    first = run_it(True, True)               # the block follows the skip, into LGR
+    assert first == run_it(False, True)
+    assert run_it(True, False) == run_it(False, False)
