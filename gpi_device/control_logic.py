@@ -36,6 +36,9 @@ class ControlLogic:
         self.computer_control = False
         self.cc_requested = False  # OCP 01 given, waiting for a 20 cps tick
         self._plant_t = None       # last time handed to plant.advance_to
+        self._plant_s = None       # the same in seconds
+        self._advance_k = None     # index and time of the plant-advance tick pending
+        self._advance_at = None
         self._track_ev = None
         self._cc_ev = None
         self._advance_ev = None
@@ -78,8 +81,9 @@ class ControlLogic:
         now = self.clock.now
         if self._plant_t is None or now > self._plant_t:
             self._plant_t = now
-            self.plant.advance_to(self.clock.seconds(now))
-        return self.clock.seconds(self._plant_t)
+            self._plant_s = self.clock.seconds(now)
+            self.plant.advance_to(self._plant_s)
+        return self._plant_s
 
     def _at_rest(self) -> bool:
         """The plant says nothing in it can change until an input does (a plant
@@ -89,9 +93,18 @@ class ControlLogic:
     def _schedule_advance(self):
         if not self.advance_period_us or self._advance_ev is not None:
             return
-        k = self.tb.next_index(self.advance_period_us)
-        self._advance_ev = self.clock.at(self.tb.tick_time(self.advance_period_us, k),
-                                         self._advance, "gpi plant advance")
+        tb, period, now = self.tb, self.advance_period_us, self.clock.now
+        t = None
+        if now == self._advance_at:
+            # at the last tick's instant (from the tick itself): the first tick after
+            # now is the one after it, unless both fall on the same half-cycle
+            k = self._advance_k + 1
+            t = tb.tick_time(period, k)
+        if t is None or t <= now:
+            k = tb.next_index(period)
+            t = tb.tick_time(period, k)
+        self._advance_k, self._advance_at = k, t
+        self._advance_ev = self.clock.at(t, self._advance, "gpi plant advance")
 
     def _advance(self):
         """One tick of the plant advance.  While the plant is at rest there is none:

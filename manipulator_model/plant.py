@@ -53,6 +53,7 @@ _EPS = 1e-9
 # starting or stopping) is halved, down to _MIN_STEP seconds.
 _DRIVE_JUMP = 0.1
 _MIN_STEP = 50e-6
+_NO_DRIVES = (None,) * C.N_AXES
 
 
 class _StepCoefficients:
@@ -89,6 +90,31 @@ class _StepCoefficients:
         self.mw = tm * (1.0 - M)
         self.Ee = math.exp(-h / br.current_tau)
         self.Es = math.exp(-h / br.surge_tau)
+
+
+def _limited(d: float, p: float, hi_sw: float, lo_sw: float) -> float:
+    """The limit switches in series with the motor: they block motion out of range
+    only."""
+    if (p >= hi_sw and d > 0) or (p <= lo_sw and d < 0):
+        d *= 0.0
+    return d
+
+
+def _computer_amplifier(inv_prop: float, emf_per_v: float, dead_band: float,
+                        hi_sw: float, lo_sw: float):
+    """The amplifier of one axis in Computer Control as a function of filter output f,
+    motor speed v and pot p (the limit switches included): a closure over the axis'
+    constants, since a step asks for it about twice per moving axis."""
+    def drive(f: float, v: float, p: float) -> float:
+        d = f * inv_prop - v * emf_per_v
+        d = d if d >= -1.0 else -1.0
+        d = d if d <= 1.0 else 1.0
+        if not abs(f) >= dead_band:      # dead band: SCRs not fired
+            d *= 0.0
+        if (p >= hi_sw and d > 0) or (p <= lo_sw and d < 0):   # as _limited
+            d *= 0.0
+        return d
+    return drive
 
 
 class ServoPlant:
@@ -150,6 +176,12 @@ class ServoPlant:
         self._hi_sw = [h - _EPS for h in self._hi]
         self._lo_sw = [lo + _EPS for lo in self._lo]
         self._stick = [C.STICTION_SPEED * v for v in self._vmax]
+        self._cc_amps = [_computer_amplifier(*k) for k in zip(
+            self._inv_prop, self._emf_per_v, self._amp_db, self._hi_sw, self._lo_sw)]
+        # per axis in Computer Control: the drive the amplifier gives for the state
+        # the last step left (its end-of-step drive, when nothing clamped that state),
+        # or None; the next step starts from it instead of asking again
+        self._d0: list[float | None] = [None] * C.N_AXES
         self._coeffs: dict[float, _StepCoefficients] = {}
         self._coeff_breaker = None
         # recorder
@@ -415,19 +447,20 @@ class ServoPlant:
         if self._tripped:
             return 0.0
         if self._computer:
-            d = f * self._inv_prop[i] - v * self._emf_per_v[i]
-            d = d if d >= -1.0 else -1.0
-            d = d if d <= 1.0 else 1.0
-            d *= 1.0 if abs(f) >= self._amp_db[i] else 0.0   # dead band: SCRs not fired
-        else:
-            lv = levers[i]
-            d = lv if lv >= -1.0 else -1.0
-            d = d if d <= 1.0 else 1.0
-            d *= 1.0 if abs(lv) >= C.LEVER_DEAD_BAND else 0.0
-        # limit switches in series with the motor: block motion out of range only
-        if (p >= self._hi_sw[i] and d > 0) or (p <= self._lo_sw[i] and d < 0):
-            d *= 0.0
-        return d
+            return self._cc_amps[i](f, v, p)
+        lv = levers[i]
+        d = lv if lv >= -1.0 else -1.0
+        d = d if d <= 1.0 else 1.0
+        d *= 1.0 if abs(lv) >= C.LEVER_DEAD_BAND else 0.0
+        return _limited(d, p, self._hi_sw[i], self._lo_sw[i])
+
+    def _amplifiers(self, levers) -> list:
+        """Per axis the drive as a function of (f, v, p) for a step with the inputs
+        as they are."""
+        if self._computer and not self._tripped:
+            return self._cc_amps
+        drive_of = self._drive_of
+        return [lambda f, v, p, i=i: drive_of(i, f, v, p, levers) for i in range(C.N_AXES)]
 
     def _still_quiet(self) -> bool:
         """Re-check after a jump could be disturbed by direct panel changes."""
@@ -443,6 +476,7 @@ class ServoPlant:
         if br is not self._coeff_breaker:
             self._coeffs.clear()
             self._coeff_breaker = br
+            self._kap = br.surge_tau / (br.surge_tau - br.current_tau)
         co = self._coeffs.get(h)
         if co is None:
             if len(self._coeffs) > 4096:
@@ -461,14 +495,16 @@ class ServoPlant:
         co = self._coefficients(h)
         pos, vel, buf = self._pos, self._vel, self._buffer
         F1, F2, drive, arm, surge = self._f1, self._f2, self._drive, self._arm, self._surge
-        levers = None if self._computer else self.panel.levers.tolist()
+        computer = self._computer
+        levers = None if computer else self.panel.levers.tolist()
+        amps = self._amplifiers(levers)
+        # the start drives the last step left, valid while it is Computer Control
+        start = self._d0 if amps is self._cc_amps else _NO_DRIVES
         br = C.BREAKER
-        run_amps, samps = br.run_amps, br.surge_amps
-        kap = br.surge_tau / (br.surge_tau - br.current_tau)
+        run_amps, samps, kap = br.run_amps, br.surge_amps, self._kap
         Ee, Es = co.Ee, co.Es
-        drive_of = self._drive_of
-        stick = self._stick
-        idle = self._idle if self._computer else None
+        stick, vmaxs = self._stick, self._vmax
+        idle = self._idle if computer else None
         moving = []
         new = []
         c0 = ce = cs = 0.0           # breaker current: c0 + ce e^(-s/tau_a) + cs e^(-s/tau_s)
@@ -480,18 +516,18 @@ class ServoPlant:
                 continue
             b, p, v, f1, f2 = buf[i], pos[i], vel[i], F1[i], F2[i]
             u = b - p
-            if f1 == u and f2 == u and v == 0.0 and surge[i] == 0.0 \
+            amp = amps[i]
+            d0 = start[i]
+            if d0 is None:
+                d0 = amp(f2, v, p)
+            if d0 == 0.0 and f1 == u and f2 == u and v == 0.0 and surge[i] == 0.0 \
                     and arm[i] == 0.0 and drive[i] == 0.0:
-                d0 = drive_of(i, f2, v, p, levers)
-                if d0 == 0.0:
-                    if idle is not None:
-                        idle[i] = True
-                    continue
-            else:
-                d0 = drive_of(i, f2, v, p, levers)
+                if idle is not None:
+                    idle[i] = True
+                continue
             if d0 == 0.0 and -stick[i] < v < stick[i]:
                 v = 0.0              # stiction: an unpowered crawl stops dead
-            vmax = self._vmax[i]
+            vmax = vmaxs[i]
             d = d0
             for corrected in (False, True):
                 # the closed form of _StepCoefficients with the drive d held
@@ -504,8 +540,9 @@ class ServoPlant:
                 xv = D + w * M
                 xp = p + D * h + w * mw
                 if corrected:
+                    d1 = None        # the amplifier not asked at the end state
                     break
-                d1 = drive_of(i, x2, xv, xp, levers)
+                d1 = amp(x2, xv, xp)
                 if d1 == d0:
                     break
                 if (d1 - d0 > _DRIVE_JUMP or d0 - d1 > _DRIVE_JUMP) and h > _MIN_STEP \
@@ -521,7 +558,7 @@ class ServoPlant:
             cs += surge[i] + rise
             moving.append(i)
             new.append((x1, x2, xv, xp, d, ad + (a0 - ad) * Ee,
-                        surge[i] * Es + rise * (Es - Ee)))
+                        surge[i] * Es + rise * (Es - Ee), d1))
         end_current = c0 + ce * Ee + cs * Es
         peak, t_peak = end_current, h
         if c0 + (ce if ce > 0.0 else 0.0) + (cs if cs > 0.0 else 0.0) > min(
@@ -536,21 +573,28 @@ class ServoPlant:
                                   + cs * math.exp(-tau / br.surge_tau))
         if peak > self.peak_current:
             self.peak_current, self.peak_time = peak, self._t + t_peak
-        for i, (f1, f2, v, p, d, a, s) in zip(moving, new):
+        hi, lo, d_end = self._hi, self._lo, self._d0
+        for i, (f1, f2, v, p, d, a, s, d1) in zip(moving, new):
             drive[i], arm[i], surge[i] = d, a, s
             # the limb stops at the end of travel
-            if p > self._hi[i]:
-                p = self._hi[i]
+            if p > hi[i]:
+                p = hi[i]
+                d1 = None
                 if v > 0:
                     v = 0.0
-            elif p < self._lo[i]:
-                p = self._lo[i]
+            elif p < lo[i]:
+                p = lo[i]
+                d1 = None
                 if v < 0:
                     v = 0.0
             # stiction: an unpowered motor that has slowed to a crawl stops dead
-            if d == 0.0 and abs(v) < self._stick[i]:
+            if d == 0.0 and abs(v) < stick[i]:
                 v = 0.0
+                d1 = None
             F1[i], F2[i], pos[i], vel[i] = f1, f2, p, v
+            d_end[i] = d1
+        if start is _NO_DRIVES:      # not Computer Control: no start drive kept
+            d_end[:] = _NO_DRIVES
         self._current = end_current
         if (peak > br.trip_amps or trip_at is not None) and not self._tripped:
             self._tripped = True
@@ -559,6 +603,7 @@ class ServoPlant:
             for i in moving:         # the supply is open: no drive, no current
                 drive[i] = arm[i] = surge[i] = 0.0
             self._current = 0.0
+            d_end[:] = _NO_DRIVES
         # hand relay motors (open loop, fixed speed)
         g, r = self._hand_dirs()
         if g:
@@ -585,12 +630,14 @@ class ServoPlant:
             u = buf[i] - pos[i]
             if abs(F1[i] - u) < _EPS and abs(F2[i] - u) < _EPS:
                 F1[i] = F2[i] = u
+                d_end[i] = None
             else:
                 settled = False
         grip_stuck = (g == 0) or (g > 0 and self.grip >= C.HAND.grip_max) or \
                      (g < 0 and self.grip <= 0.0)
+        amps = self._amplifiers(levers)      # (the breaker may have tripped)
         self._quiet = bool(settled and not any(surge) and not any(arm) and grip_stuck
-                           and not any(self._drive_of(i, F2[i], vel[i], pos[i], levers)
+                           and not any(amps[i](F2[i], vel[i], pos[i])
                                        for i in range(C.N_AXES)))
         if self._quiet:
             self._current = 0.0
