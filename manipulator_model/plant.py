@@ -505,8 +505,7 @@ class ServoPlant:
         Ee, Es = co.Ee, co.Es
         stick, vmaxs = self._stick, self._vmax
         idle = self._idle if computer else None
-        moving = []
-        new = []
+        new = []                     # per moving axis: (i, its state at the end)
         c0 = ce = cs = 0.0           # breaker current: c0 + ce e^(-s/tau_a) + cs e^(-s/tau_s)
         tm = C.MOTOR_TAU
         E, ahE, M, mw = co.E, co.ahE, co.M, co.mw
@@ -556,8 +555,7 @@ class ServoPlant:
             c0 += run_amps * ad
             ce += run_amps * (a0 - ad) - rise
             cs += surge[i] + rise
-            moving.append(i)
-            new.append((x1, x2, xv, xp, d, ad + (a0 - ad) * Ee,
+            new.append((i, x1, x2, xv, xp, d, ad + (a0 - ad) * Ee,
                         surge[i] * Es + rise * (Es - Ee), d1))
         end_current = c0 + ce * Ee + cs * Es
         peak, t_peak = end_current, h
@@ -574,7 +572,7 @@ class ServoPlant:
         if peak > self.peak_current:
             self.peak_current, self.peak_time = peak, self._t + t_peak
         hi, lo, d_end = self._hi, self._lo, self._d0
-        for i, (f1, f2, v, p, d, a, s, d1) in zip(moving, new):
+        for i, f1, f2, v, p, d, a, s, d1 in new:
             drive[i], arm[i], surge[i] = d, a, s
             # the limb stops at the end of travel
             if p > hi[i]:
@@ -588,14 +586,15 @@ class ServoPlant:
                 if v < 0:
                     v = 0.0
             # stiction: an unpowered motor that has slowed to a crawl stops dead
-            if d == 0.0 and abs(v) < stick[i]:
-                v = 0.0
+            if d == 0.0 and abs(v) < stick[i] and (v != 0.0 or math.copysign(1.0, v) < 0.0):
+                v = 0.0              # (a +0.0 left as it is keeps its end drive)
                 d1 = None
             F1[i], F2[i], pos[i], vel[i] = f1, f2, p, v
             d_end[i] = d1
         if start is _NO_DRIVES:      # not Computer Control: no start drive kept
             d_end[:] = _NO_DRIVES
         self._current = end_current
+        moving = [n[0] for n in new]
         if (peak > br.trip_amps or trip_at is not None) and not self._tripped:
             self._tripped = True
             self.trip_time = self._t + h
