@@ -37,7 +37,7 @@ class ControlLogic:
         self.cc_requested = False  # OCP 01 given, waiting for a 20 cps tick
         self._plant_t = None       # last time handed to plant.advance_to
         self._plant_s = None       # the same in seconds
-        self._advance_k = None     # index and time of the plant-advance tick pending
+        self._advance_k = None     # index and time of the last plant-advance tick scheduled
         self._advance_at = None
         self._track_ev = None
         self._cc_ev = None
