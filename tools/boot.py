@@ -237,21 +237,15 @@ def _run_until_reader_done(machine: Machine, limit: int) -> str:
     stops the reader with only the trailer left (one run, not slices: the stop is
     the reader's to report)."""
     ptr, cpu = machine.ptr, machine.cpu
-    own = ptr.__dict__.get("ocp")          # an OCP already watched by someone else
-    inner = ptr.ocp
 
-    def ocp(fn, dev):
-        inner(fn, dev)
-        if not ptr.moving and _only_trailer(ptr.tape):
+    def stopped():
+        if _only_trailer(ptr.tape):
             cpu.request_stop(READER_DONE)
-    ptr.ocp = ocp
+    ptr.on_stop = stopped
     try:
         return cpu.run(limit)
     finally:
-        if own is None:
-            del ptr.ocp
-        else:
-            ptr.ocp = own
+        ptr.on_stop = None
 
 
 def boot_tape(machine: Machine, tape: bytes, name: str = "boot tape") -> bool:

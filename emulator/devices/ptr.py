@@ -24,6 +24,9 @@ class PaperTapeReader(Device):
         self.tape: TapeImage | None = None
         self.pending_mount = None       # (path, ascii): opened when the reader starts
         self.reads_past_end = 0
+        #: called after an OCP stops the tape (a host watching the reader, e.g. boot
+        #: waiting for the loader to finish reading)
+        self.on_stop = None
         self.reset_state()
 
     def attach(self, bus):
@@ -89,6 +92,8 @@ class PaperTapeReader(Device):
         elif fn == 1:
             self.moving = False
             self.stop_timer()
+            if self.on_stop is not None:
+                self.on_stop()
         else:
             super().ocp(fn, dev)
 
