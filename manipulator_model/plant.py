@@ -489,9 +489,9 @@ class ServoPlant:
         covered: less than h if a drive jumps within it (the first half is done
         instead) or the breaker trips inside it (the step is done again up to the
         crossing, ``trip_at`` the current there, and trips).  An axis whose filter
-        has settled on its bridge error, with no speed, current or drive, and whose
-        amplifier gives no drive, is left as it is: the full update would give it
-        back unchanged."""
+        has settled on its bridge error (within _EPS), with no speed, drive or
+        current (within _EPS), and whose amplifier gives no drive, is settled and
+        left out (in Computer Control marked idle; docs/hardware.md, 8)."""
         co = self._coefficients(h)
         pos, vel, buf = self._pos, self._vel, self._buffer
         F1, F2, drive, arm, surge = self._f1, self._f2, self._drive, self._arm, self._surge
@@ -519,8 +519,15 @@ class ServoPlant:
             d0 = start[i]
             if d0 is None:
                 d0 = amp(f2, v, p)
-            if d0 == 0.0 and f1 == u and f2 == u and v == 0.0 and surge[i] == 0.0 \
-                    and arm[i] == 0.0 and drive[i] == 0.0:
+            if d0 == 0.0 and v == 0.0 and drive[i] == 0.0 and surge[i] < _EPS \
+                    and arm[i] < _EPS and -_EPS < f1 - u < _EPS and -_EPS < f2 - u < _EPS:
+                # settled by itself: its residues put to rest (as the whole plant's
+                # are below when nothing moves) and the axis left out of the steps
+                if f1 != u or f2 != u or surge[i] != 0.0 or arm[i] != 0.0:
+                    F1[i] = F2[i] = u
+                    surge[i] = arm[i] = 0.0
+                    self._d0[i] = None
+                    self._set_null(i)
                 if idle is not None:
                     idle[i] = True
                 continue
@@ -641,6 +648,13 @@ class ServoPlant:
         if self._quiet:
             self._current = 0.0
         return h
+
+    def _set_null(self, i: int) -> None:
+        """The null lines of axis i from its filter output as it is now."""
+        f, z = self._f2[i], self._dz[i]
+        null = list(self._null)
+        null[i] = (f > z, f < -z)
+        self._null = tuple(null)
 
     @staticmethod
     def _current_peak(c0, ce, cs, h, end, br) -> tuple[float, float]:
