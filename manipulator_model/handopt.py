@@ -68,21 +68,25 @@ BOUNDS = boundary_table()
 
 # ---- the pivot-constraint table (Figure 3-15 lost; derived, docs/hardware.md) ----
 
-def _plane_points(start, angle_deg, length, step):
+def _plane_points(start, angles_deg, length, step):
     """Points every ``step`` inches along a limb from ``start`` at an absolute angle
-    from the downward vertical, in the arm's plane (r horizontal, z up)."""
+    from the downward vertical, in the arm's plane (r horizontal, z up): one row of
+    points per angle of ``angles_deg`` (a sequence; each angle as math.sin/cos
+    give it, so a row is the same whether alone or with others)."""
     n = max(1, math.ceil(length / step))
-    t = np.linspace(0.0, 1.0, n + 1)
-    a = math.radians(angle_deg)
-    return np.stack([start[0] + t * length * math.sin(a),
-                     start[1] - t * length * math.cos(a)], axis=-1)
+    tl = np.linspace(0.0, 1.0, n + 1) * length
+    a = [math.radians(x) for x in angles_deg]
+    sin = np.array([math.sin(x) for x in a])[:, None]
+    cos = np.array([math.cos(x) for x in a])[:, None]
+    return np.stack([start[0] + tl * sin, start[1] - tl * cos], axis=-1)
 
 
-def _hits_arm_base(points, cl: C.Clearance = C.CLEARANCE) -> bool:
+def _hits_arm_base(points, cl: C.Clearance = C.CLEARANCE) -> np.ndarray:
+    """Per row of points: does any lie in the motor platform or the hoist tube."""
     r, z = np.abs(points[..., 0]), points[..., 1]
     platform = (r < cl.platform_radius) & (z > -cl.platform_below) & (z < cl.platform_above)
     tube = (r < cl.tube_radius) & (z >= cl.platform_above)
-    return bool(np.any(platform | tube))
+    return np.any(platform | tube, axis=-1)
 
 
 def constraint_limits(sp: float, ep: float, geometry: C.Geometry = C.GEOMETRY,
@@ -101,18 +105,16 @@ def constraint_limits(sp: float, ep: float, geometry: C.Geometry = C.GEOMETRY,
         return None
     s = math.radians(sp)
     elbow = (g.L * math.sin(s), -g.L * math.cos(s))
-    forearm = _plane_points(elbow, ep, g.M, cl.sample_step)
+    forearm = _plane_points(elbow, [ep], g.M, cl.sample_step)[0]
     if _hits_arm_base(forearm[1:], cl):
         return None
     wrist = tuple(forearm[-1])
     wlo, whi = _reach_units(WP_AXIS)
     units = range(math.ceil(wlo / UNIT_DEG), math.floor(whi / UNIT_DEG) + 1)
-    ok = []
-    for u in units:
-        wp = u * UNIT_DEG
-        good = 180.0 - abs(wp - ep) >= cl.min_limb_angle and not _hits_arm_base(
-            _plane_points(wrist, wp, g.N, cl.sample_step), cl)
-        ok.append((u, good))
+    wps = [u * UNIT_DEG for u in units]
+    hits = _hits_arm_base(_plane_points(wrist, wps, g.N, cl.sample_step), cl)
+    ok = [(u, 180.0 - abs(wp - ep) >= cl.min_limb_angle and not hit)
+          for u, wp, hit in zip(units, wps, hits.tolist())]
     runs, cur = [], []
     for u, good in ok:
         if good:
