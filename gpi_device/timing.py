@@ -52,6 +52,8 @@ class Timebase:
         g = math.gcd(n, 2 * d)
         self._hn, self._hd = n // g, 2 * d // g      # half-cycle = hn/hd us
         self._ratios = {}
+        self._ticks = {}      # (period, offset) -> (a, b, c): tick k at ceil((k*a + b) / c)
+        self._indices = {}    # period -> (a, c): first k after t is t*a // c + 1
 
     def _ratio(self, us):
         r = self._ratios.get(us)
@@ -70,12 +72,19 @@ class Timebase:
     def next_index(self, period_us, after: int | None = None) -> int:
         """Index k of the first tick k*period strictly after machine time ``after``."""
         t = self.clock.now if after is None else after
-        n, d = self._ratio(period_us)
-        # tick k is at ceil(k*p/half) > t  <=>  k*p > t*half
-        return (t * self._hn * d) // (self._hd * n) + 1
+        r = self._indices.get(period_us)
+        if r is None:
+            n, d = self._ratio(period_us)
+            # tick k is at ceil(k*p/half) > t  <=>  k*p > t*half
+            r = self._indices[period_us] = (self._hn * d, self._hd * n)
+        return t * r[0] // r[1] + 1
 
     def tick_time(self, period_us, k: int, offset_us=0) -> int:
         """Machine time of tick k (plus an offset): ceil((k*period + offset) / half)."""
-        pn, pd = self._ratio(period_us)
-        on, od = self._ratio(offset_us)
-        return -(-((k * pn * od + on * pd) * self._hd) // (pd * od * self._hn))
+        r = self._ticks.get((period_us, offset_us))
+        if r is None:
+            pn, pd = self._ratio(period_us)
+            on, od = self._ratio(offset_us)
+            r = self._ticks[(period_us, offset_us)] = (
+                pn * od * self._hd, on * pd * self._hd, pd * od * self._hn)
+        return -(-(k * r[0] + r[1]) // r[2])
