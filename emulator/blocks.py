@@ -38,6 +38,7 @@ RELOC = 1 << 48           # marker of an address: RELOC + offset from the block'
 BLOCK_ID = 2 << 48        # marker of the block's id: BLOCK_ID + offset (core.build)
 MARKED = RELOC >> 1       # constants from here on are markers (an offset may be < 0)
 HLT_WORD = 0              # HLT: a path that reaches one is not the one a block follows
+TURNS = "@turns"          # in a way out: the whole turns a looping block made (translate)
 
 # bodies of the memory-reference instructions that neither branch nor skip, in terms
 # of ``ea`` (the effective address) and the register names of core.build; a store
@@ -129,12 +130,12 @@ class _Writer:
         """Leave the block with P = p_expr after ``n`` instructions costing ``acc``."""
         if isinstance(p_expr, int):           # (a str is written as it is)
             p_expr = self.pos(p_expr)
-        self.emit(f"P = {p_expr}\ncyc += {acc}\nic[0] += {n}\nreturn", indent)
+        self.emit(f"P = {p_expr}\ncyc += {acc}{TURNS}\nic[0] += {n}{TURNS}\nreturn", indent)
 
     def leave_before(self, a, indent):
         """Leave before the instruction at ``a`` (the interpreter runs it)."""
         if self.n == 0:
-            self.emit(f"P = {self.pos(a)}\nreturn step1()", indent)
+            self.emit(f"{TURNS}\nP = {self.pos(a)}\nreturn step1()", indent)
         else:
             self.leave(a, self.acc, self.n, indent)
 
@@ -248,21 +249,28 @@ def _mr(kind, w, a, mach, out, words, seen):
         out.leave(f"(ea + 1) & {mach.pmask}", total, out.n + 1, 2)
         return "end"
     if name == "CAS":
-        out.emit("a = A ^ 0x8000\nm = M[ea] ^ 0x8000")
-        ways = [("a > m", pn), ("a == m", (pn + 1) & mach.pmask), ("a < m", (pn + 2) & mach.pmask)]
+        ways = [pn, (pn + 1) & mach.pmask, (pn + 2) & mach.pmask]    # A >, =, < M[ea]
         # the block goes on along the way run most often so far, else the first
         # that does not halt (a diagnostic's CAS / HLT / JMP on / HLT); the others
-        # leave it
-        k = next((i for i, (_, x) in enumerate(ways) if not _halts(x, words, mach)), 0)
-        runs = [seen(x) for _, x in ways]
+        # leave it (one test on the way it goes on, the other two behind it)
+        k = next((i for i, x in enumerate(ways) if not _halts(x, words, mach)), 0)
+        runs = [seen(x) for x in ways]
         if runs.count(max(runs)) == 1:
             k = runs.index(max(runs))
-        for i, (test, x) in enumerate(ways):
-            if i != k:
-                out.emit(f"if {test}:")
-                out.leave(x, total, out.n + 1, 3)
+        if k == 1:
+            out.emit("m = M[ea]\nif A != m:")
+            out.emit("if A ^ 0x8000 > m ^ 0x8000:", 3)
+            out.leave(ways[0], total, out.n + 1, 4)
+            out.leave(ways[2], total, out.n + 1, 3)
+        else:
+            # (signed order: the sign bit flipped, then unsigned)
+            out.emit("a = A ^ 0x8000\nm = M[ea] ^ 0x8000")
+            out.emit(f"if a {'<=' if k == 0 else '>='} m:")
+            out.emit("if a == m:", 3)
+            out.leave(ways[1], total, out.n + 1, 4)
+            out.leave(ways[2 - k], total, out.n + 1, 3)
         out.acc = total; out.n += 1
-        return ways[k][1] if k else None
+        return ways[k] if k else None
     if name == "IRS":
         out.emit("v = (M[ea] + 1) & 0xFFFF")
         hit = _store("v", const, out)
@@ -406,9 +414,6 @@ def translate(start, words, classify, mach, seen=lambda a: 0):
         return None
     if end is None:                           # ran into something else: fall through
         out.leave(a, out.acc, out.n, 2)
-    elif end == "loop":
-        out.emit(f"cyc += {out.acc}\nic[0] += {out.n}\nif cyc + {last_at} >= stop:")
-        out.emit(f"P = {out.pos(start)}\nreturn", 3)
     ident = BLOCK_ID + start - out.sector
     src = [f"def {block_name(start - out.sector, mach)}():",
            f"    nonlocal {', '.join(REGISTERS)}",
@@ -416,10 +421,38 @@ def translate(start, words, classify, mach, seen=lambda a: 0):
            f"        return stale({ident})",
            f"    if cyc + {last_at} >= stop:",
            f"        P = {out.pos(start)}",
-           "        return step1()",
-           "    while True:"]
-    src += out.lines
+           "        return step1()"]
+    if end == "loop":
+        # the turns whose last instruction starts before ``stop``, counted in advance
+        # (nothing a block runs moves ``stop``); a way out adds the whole turns made
+        turn, count = out.acc, out.n
+        src += [f"    n = (stop - cyc - {last_at + 1}) // {turn} + 1",
+                "    for t in range(n):"]
+        src += _turns(out.lines, turn, count) or ["        pass"]
+        src += [f"    cyc += {turn} * n", f"    ic[0] += {count} * n",
+                f"    P = {out.pos(start)}"]
+    else:
+        src.append("    while True:")
+        src += _turns(out.lines, 0, 0)
     return "\n".join(src) + "\n", (start, hi)
+
+
+def _turns(lines, turn, count):
+    """A block's body with the whole turns of a looping block (``turn`` half-cycles
+    and ``count`` instructions each, ``t`` of them made) added at its ways out."""
+    out = []
+    for ln in lines:
+        if TURNS not in ln:
+            out.append(ln)
+        elif ln.strip() == TURNS:             # before step1(): the turns made so far
+            if turn:
+                pad = ln[:len(ln) - len(ln.lstrip())]
+                out += [f"{pad}cyc += {turn} * t", f"{pad}ic[0] += {count} * t"]
+        elif turn:
+            out.append(ln.replace(TURNS, f" + {turn if ln.lstrip()[0] == 'c' else count} * t"))
+        else:
+            out.append(ln.replace(TURNS, ""))
+    return out
 
 
 def sector_of(start):

@@ -40,6 +40,7 @@ SHIFT_MEMO = 4096       # results a shift word remembers
 COUNTED_MARGIN = 8      # an instruction-counted run's last instructions: interpreted
 _BLOCK_CODE = {}        # block source -> code object, shared by every machine built
 _TRANSLATED = {}        # machine kind -> build()'s translated: shared the same way
+_PLACED = {}            # (block source, place, mode's id base) -> its placed code
 
 
 def _compile_block(src):
@@ -55,6 +56,18 @@ def _compile_block(src):
         if not BLK.markers_kept(src, code):
             raise AssertionError(f"a block's address markers were folded:\n{src}")
         _BLOCK_CODE[src] = code
+    return code
+
+
+def _placed(src, p, mach):
+    """A block's code placed at ``p`` (blocks.place), kept: a block dropped by a store
+    into its words is often made again at the same place from the same words."""
+    key = (src, p, mach.base)
+    code = _PLACED.get(key)
+    if code is None:
+        if len(_PLACED) > 1 << 15:
+            _PLACED.clear()
+        code = _PLACED[key] = BLK.place(_compile_block(src), p, mach)
     return code
 
 
@@ -4096,13 +4109,12 @@ def build(cfg, M, bus, clock, devtab, ic):
     def block_key(p):
         """What a block at ``p`` is translated from, as the key of ``translated``,
         and the end of the words it may cover."""
-        end = min(p + BLK.MAX_LEN + 2, size)
-        for x in range(p, end):
-            # a word the program keeps changing is interpreted; a bank's low words
-            # are never in a block (blocks.in_block_range)
-            if WR[x] >= WR_MAX or not x & 0o37760:
-                end = x
-                break
+        # a word the program keeps changing is interpreted; a bank's low words are
+        # never in a block (blocks.in_block_range): the next bank's start ends it
+        end = min(p + BLK.MAX_LEN + 2, size, (p | 0o37777) + 1) if p & 0o37760 else p
+        x = WR.find(WR_MAX, p, end)
+        if x >= 0:
+            end = x
         # what the translation depends on besides the words: the start's place in
         # its sector, its bank, whether its sector is a bank's first, the memory's end
         return (EXT, DP, p & 0o777, p & 0o40000, not p & 0o37000,
@@ -4124,7 +4136,7 @@ def build(cfg, M, bus, clock, devtab, ic):
                 watch(i, p, min(p + 2, end))
             return None
         src, length = r
-        code = BLK.place(_compile_block(src), p, mach)
+        code = _placed(src, p, mach)
         fn = types.FunctionType(code, globals(), code.co_name, None,
                                 tuple(CELLS[n] for n in code.co_freevars))
         watch(i, p, p + length)
@@ -4157,7 +4169,7 @@ def build(cfg, M, bus, clock, devtab, ic):
 
     def inval(ea):
         """A store hit a word blocks were translated from: drop them."""
-        if WR[ea] < 255:
+        if WR[ea] < WR_MAX:         # (counts up to WR_MAX: block_key finds it)
             WR[ea] += 1
         for s in list(cover.get(ea, ())):
             drop(s)
