@@ -4,6 +4,7 @@ import shutil
 import subprocess
 import sys
 import sysconfig
+import tomllib
 import zipfile
 from pathlib import Path
 
@@ -20,9 +21,13 @@ def wheel(tmp_path_factory):
     tree = out / "src"
     shutil.copytree(ROOT, tree, ignore=shutil.ignore_patterns(
         ".git", ".venv", "build", "*.egg-info", "__pycache__", ".pytest_cache"))
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
-                    "--no-build-isolation", "-w", str(out), str(tree)],
-                   check=True, capture_output=True, cwd=out)
+    # the build backend pyproject.toml names, called as a front end (pip wheel
+    # --no-build-isolation) calls it, without pip's own start-up around it
+    backend = tomllib.loads((tree / "pyproject.toml").read_text())["build-system"][
+        "build-backend"]
+    subprocess.run([sys.executable, "-c", f"import sys, {backend} as b; "
+                    "print(b.build_wheel(sys.argv[1]))", str(out)],
+                   check=True, capture_output=True, cwd=tree)
     (found,) = out.glob("ddp116-*.whl")
     return found
 
@@ -44,8 +49,10 @@ def test_an_installed_ddp116_boots_the_default_program(wheel, tmp_path):
                                text=True).stdout.strip())
     # numpy from this environment (no registry needed); nothing else of it
     (site / "numpy_from_test.pth").write_text(str(Path(numpy.__file__).parents[1]) + "\n")
+    # --no-compile: the boot below compiles what it imports (pip would compile it all)
     subprocess.run([sys.executable, "-m", "pip", "--python", str(py), "install", "--quiet",
-                    "--no-deps", "--no-index", str(wheel)], check=True, capture_output=True)
+                    "--no-deps", "--no-index", "--no-compile", str(wheel)], check=True,
+                   capture_output=True)
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     where = subprocess.run([str(py), "-c", "import dap_src, tools; print(dap_src.__file__, "
