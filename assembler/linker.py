@@ -167,6 +167,7 @@ class _Loader:
         self.extended = extended
         self.extended_default = extended
         self.max_loc = 0
+        self.link_at: dict[int, list[int]] = {}  # link word -> its addresses, table order
 
     # -- memory
     def _check_addr(self, addr, who, what):
@@ -183,12 +184,18 @@ class _Loader:
                             f"({im.common_low:06o}-{im.common_top - 1:06o})")
         prev = self.owner.get(addr)
         if prev is not None and prev != who:
-            raise LinkError(f"{who}: {what} at {addr:06o} overlaps "
-                            f"{'the link table' if prev == LINKS else prev} (note: like LDR-APM, "
-                            "each subprogram is loaded from the location the previous one's "
-                            "End block left, rounded up to even)")
+            self.overlap(addr, word, who, prev, what)
+            return
         self.owner[addr] = who
         im.words[addr] = word & 0xFFFF
+
+    def overlap(self, addr, word, who, prev, what):
+        """``who`` stores at ``addr``, which ``prev`` loaded: an error (tools.load_order
+        counts such orders instead)."""
+        raise LinkError(f"{who}: {what} at {addr:06o} overlaps "
+                        f"{'the link table' if prev == LINKS else prev} (note: like LDR-APM, "
+                        "each subprogram is loaded from the location the previous one's "
+                        "End block left, rounded up to even)")
 
     # -- desectorizing
     def link_word(self, fbits, target):
@@ -201,8 +208,8 @@ class _Loader:
 
     def get_link(self, loc, word, who):
         sec = loc // SECTOR
-        for a, w in self.img.links.items():
-            if w == word and (a < SECTOR or a // SECTOR == sec):
+        for a in self.link_at.get(word, ()):          # the first in table order
+            if a < SECTOR or a // SECTOR == sec:
                 return a
         a = self.img.link_next
         if not (a < SECTOR or a // SECTOR == sec):
@@ -213,7 +220,14 @@ class _Loader:
             raise LinkError(f"{who}: link table starting at {self.img.link_base:06o} is full "
                             f"(reached {a:06o})")
         self.store(a, word, LINKS, "link word")
-        self.img.links[a] = word
+        links = self.img.links
+        old = links.get(a)
+        links[a] = word
+        if old is None:
+            self.link_at.setdefault(word, []).append(a)
+        else:                       # a table moved back by SETB: a link word replaced
+            for w in (old, word):
+                self.link_at[w] = [x for x, y in links.items() if y == w]
         self.img.link_next = a + 1
         return a
 
@@ -288,6 +302,8 @@ class _Loader:
         rel = False
         loc = base
         start = None
+        owner, words, size = self.owner, self.img.words, self.img.memory_words
+        common = self.img.common_low is not None and self.img.common_top is not None
         # EXD/LXD and SETB are loader state: they carry over into later
         # subprograms (observed with LDR-APM)
         for b in sp.blocks:
@@ -299,11 +315,23 @@ class _Loader:
             elif k == "DATA":
                 loc = (b.address + base) & 0o77777 if rel else b.address
                 for it in b.items:
-                    self._check_addr(loc, who, f"data word (block at byte offset {b.offset})")
-                    self.store(loc, 0, who)
+                    # the word's place is taken first (a link it needs may not land on
+                    # it); a free place in memory, outside common, the short way
+                    if loc in owner or not 0 <= loc < size or common:
+                        self._check_addr(loc, who, f"data word (block at byte offset {b.offset})")
+                        self.store(loc, 0, who)
+                    else:
+                        owner[loc] = who
+                        words[loc] = 0
                     if it.code:
                         self.items[loc] = it
-                    self.store(loc, self.item_word(loc, it, base, who), who)
+                        w = self.item_word(loc, it, base, who)
+                    else:
+                        w = it.word
+                    if owner.get(loc) == who:
+                        words[loc] = w & 0xFFFF
+                    else:
+                        self.store(loc, w, who)
                     loc += 1
                 self.max_loc = max(self.max_loc, loc)
             elif k == "ENTRY":

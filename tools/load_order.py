@@ -37,12 +37,11 @@ def _links_may_overflow():
     base = linker._Loader
 
     class Counting(base):
-        def store(self, addr, word, who, what="word"):
-            prev = self.owner.get(addr)
-            if linker.LINKS in (prev, who) and prev not in (None, who):
+        def overlap(self, addr, word, who, prev, what):
+            if linker.LINKS in (prev, who):
                 self.img.words.setdefault(addr, word & 0xFFFF)
                 return
-            super().store(addr, word, who, what)
+            super().overlap(addr, word, who, prev, what)
 
     linker._Loader = Counting
     try:
