@@ -25,18 +25,24 @@ def expand_backslashes(line: str) -> tuple[str, list[int]]:
     The map has one 1-based source column per card character.  A backslash
     past the last stop becomes one blank (not observable: it is past column 72).
     """
+    if "\\" not in line:
+        return line, list(range(1, len(line) + 1))
     out: list[str] = []
     cols: list[int] = []
-    for i, ch in enumerate(line):
-        if ch == "\\":
-            here = len(out) + 1          # column the next character would occupy
+    n = 0                                # card characters so far
+    i = 0                                # source characters so far
+    for k, piece in enumerate(line.split("\\")):
+        if k:                            # the backslash before this piece
+            here = n + 1                 # column the next character would occupy
             stop = next((s for s in TAB_STOPS if s > here), here + 1)
-            n = stop - here
-            out.extend(" " * n)
-            cols.extend([i + 1] * n)
-        else:
-            out.append(ch)
-            cols.append(i + 1)
+            out.append(" " * (stop - here))
+            cols.extend([i + 1] * (stop - here))
+            n = stop - 1
+            i += 1
+        out.append(piece)
+        cols.extend(range(i + 1, i + 1 + len(piece)))
+        n += len(piece)
+        i += len(piece)
     return "".join(out), cols
 
 
