@@ -146,7 +146,7 @@ class Assembler(PseudoOps, MachineOps):
 
     @property
     def active(self) -> bool:
-        return all(a and b for a, b in self.cond)
+        return not self.cond or all(a and b for a, b in self.cond)
 
     @property
     def p2(self) -> bool:
@@ -246,8 +246,13 @@ class Assembler(PseudoOps, MachineOps):
     def emit(self, value: int, item: int, kind: str, text: str, *, address: int | None = None,
              address_rel: bool = False, external: str | None = None) -> None:
         loc = self.loc & 0o77777
-        self._track(loc)
-        if self.p2:
+        if self.lo is None:                 # _track(loc), inline: once per word
+            self.lo = self.hi = loc
+        elif loc < self.lo:
+            self.lo = loc
+        elif loc > self.hi:
+            self.hi = loc
+        if self.pass_no == 2:
             self.words.append(Word(loc, value & 0xFFFF, item, kind, self.rel, address,
                                    address_rel, external, self.card.file, self.card.line))
             self.obj.item(loc, item)

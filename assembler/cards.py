@@ -9,6 +9,7 @@ column the person typed, so diagnostics point at their text, not at ours.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 CARD_WIDTH = 80
 TEXT_END = 72          # BCI text must end here; the listing on an ASR-33 shows 72 columns
@@ -69,9 +70,10 @@ class Card:
             return self.colmap[card_col - 1]
         return card_col if not self.colmap else self.colmap[-1] + (card_col - len(self.colmap))
 
-    @property
+    @cached_property
     def operand(self) -> str:
-        """The variable field as DAP takes it: from column 12 to the first blank."""
+        """The variable field as DAP takes it: from column 12 to the first blank (read
+        once the card is cut: read_card sets the variable field first)."""
         return self.variable.split(" ", 1)[0]
 
 

@@ -127,6 +127,17 @@ def encode_block(words, flags=None) -> bytes:
     return bytes(out)
 
 
+def _decoded(frame: int) -> int:
+    try:
+        return decode6(frame)
+    except FrameError:
+        return -1
+
+
+#: decode6() of every frame, -1 where it raises (a word's later frames)
+_DECODED = [_decoded(f) for f in range(256)]
+
+
 def read_block_words(data: bytes, pos: int) -> tuple[list[tuple[int, bool, int]], int]:
     """Read a block's words starting at the frame *after* SOH.
 
@@ -135,7 +146,17 @@ def read_block_words(data: bytes, pos: int) -> tuple[list[tuple[int, bool, int]]
     followed by DEL.
     """
     words = []
+    n = len(data)
+    d6 = _DECODED
     while True:
+        if pos + 2 < n:                 # a whole good word: the short way
+            f1, f2 = data[pos + 1], data[pos + 2]
+            a, b, c = d6[data[pos]], d6[f1], d6[f2]
+            if a >= 0 and not a & 0o20 and b >= 0 and c >= 0 and DC3 not in (
+                    data[pos], f1, f2):
+                words.append((((a & 0o17) << 12) | (b << 6) | c, bool(a & 0o40), pos))
+                pos += 3
+                continue
         if pos >= len(data):
             raise FrameError("tape ends inside a block (no DC3 DEL)", pos)
         f = data[pos]

@@ -30,8 +30,11 @@ def frame(v: int) -> int:
     return (c & 0o200) | _SUBST.get(low, low)
 
 
+_FRAMES = bytes(frame(v) for v in range(0o100))     # frame() of every 6-bit value
+
+
 def word_frames(w: int) -> bytes:
-    return bytes((frame((w >> 12) & 0o17), frame((w >> 6) & 0o77), frame(w & 0o77)))
+    return bytes((_FRAMES[(w >> 12) & 0o17], _FRAMES[(w >> 6) & 0o77], _FRAMES[w & 0o77]))
 
 
 def block_words(subtype: int, body: list[int]) -> list[int]:
@@ -44,7 +47,9 @@ def block_words(subtype: int, body: list[int]) -> list[int]:
 
 
 def encode_block(words: list[int]) -> bytes:
-    return bytes([SOH]) + b"".join(word_frames(w) for w in words) + bytes((DC3, DEL))
+    f = _FRAMES
+    return bytes([SOH, *[f[v] for w in words for v in ((w >> 12) & 0o17, (w >> 6) & 0o77,
+                                                       w & 0o77)], DC3, DEL])
 
 
 def name_words(name: str) -> list[int]:
