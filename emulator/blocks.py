@@ -187,10 +187,10 @@ def _store(value, const_ea, out):
     return "CF[ea]"
 
 
-def _mr(kind, w, a, mach, out, words, seen):
+def _mr(kind, w, a, mach, out, words, seen, peek):
     """One memory-reference instruction; returns 'end' if it ends the block, 'loop' if
-    it jumps back to the block's start, the address it jumps forward to, None to go
-    on, False if not translatable."""
+    it jumps back to the block's start, the address it goes on at (a jump forward, or
+    where a pointer points now), None to go on, False if not translatable."""
     name, extra = kind[1], kind[2]
     if name == "LDX":
         w &= ~0x4000                    # the tag bit is part of LDX's opcode
@@ -208,7 +208,17 @@ def _mr(kind, w, a, mach, out, words, seen):
                 return const
             out.leave(const if w & 0o1000 else str(const), out.acc, out.n, 2)
             return "end"
+        guess = _pointed(w, a, mach, peek)
         n = _ea_source(w, a, mach, out)
+        if guess is not None and guess not in (a, out.start) and guess in words:
+            # the block goes on where the pointer points now (a return, a switch
+            # set once), and leaves if it points elsewhere
+            out.emit(f"if ea != {out.pos(guess)}:")
+            out.emit(f"if ea == {out.pos(a)}:", 3)
+            out.leave_before(a, 4)
+            out.leave("ea", out.acc + cost + n, out.n + 1, 3)
+            out.acc += cost + n; out.n += 1
+            return guess
         out.emit(f"if ea == {out.pos(a)}:")   # a jump to itself: the idle skip
         out.leave_before(a, 3)
         out.leave("ea", out.acc + cost + n, out.n + 1, 2)
@@ -285,6 +295,18 @@ def _mr(kind, w, a, mach, out, words, seen):
     return False
 
 
+def _pointed(w, a, mach, peek):
+    """Where the indirect, unindexed word ``w`` at ``a`` leads now through a pointer
+    with no flag (not extended), or None."""
+    if peek is None or mach.ext or w & 0o140000 != 0o100000:
+        return None
+    y = _direct_ea(w, a, mach)
+    iw = peek(y)
+    if iw & 0o140000:
+        return None
+    return ((y & 0o40000) | iw) & mach.pmask if mach.big else iw & mach.pmask
+
+
 def _follow(a1, a2, seen):
     """Whether the way at ``a2`` has been run more often than the one at ``a1``."""
     return seen(a2) > seen(a1)
@@ -353,7 +375,7 @@ def _tail(w, a, mach, out):
     return "tail"
 
 
-def translate(start, words, classify, mach, seen=lambda a: 0):
+def translate(start, words, classify, mach, seen=lambda a: 0, peek=None):
     """Source of the block starting at ``start`` (``words``: address -> word, enough
     of memory from ``start`` on; ``classify(w)`` says what the interpreter makes of a
     word, see core.build; ``seen(a)`` how often the word at ``a`` has run, roughly,
@@ -364,12 +386,13 @@ def translate(start, words, classify, mach, seen=lambda a: 0):
     end = None
     last_at = 0
     hi = start                                # past the last word read
+    dp = mach.dp                              # the mode now (DBL and SGL change it)
     while out.n < MAX_LEN:
         if a not in words or not in_block_range(a) or a > mach.pmask:
             break
         w = words[a]
         hi = max(hi, a + 1)
-        kind = classify(w)
+        kind = classify(w, dp)
         at, n0, mark = out.acc, out.n, len(out.lines)
         if kind is None:
             end = _tail(w, a, mach, out)
@@ -377,8 +400,11 @@ def translate(start, words, classify, mach, seen=lambda a: 0):
             a += 1
             break
         if kind[0] == "mr":
-            r = _mr(kind, w, a, mach, out, words, seen)
+            r = _mr(kind, w, a, mach, out, words, seen, peek)
             out.ea = None
+            if r == "loop" and dp != mach.dp:     # back to the start in another mode
+                out.leave(start, out.acc, out.n, 2)
+                r = "end"
             if r is False:
                 del out.lines[mark:]
                 out.acc, out.n = at, n0
@@ -402,6 +428,11 @@ def translate(start, words, classify, mach, seen=lambda a: 0):
             out.emit(SIMPLE[kind[1]])
             out.acc += kind[2]; out.n += 1
             last_at = at
+        elif kind[0] == "mode":               # DBL, SGL: its handler changes the tables
+            out.emit(f"(T[{w}] or decode_into({w}))()")
+            out.acc += kind[2]; out.n += 1
+            last_at = at
+            dp = kind[1]
         elif kind[0] == "call":               # a fixed-cost handler, called as it is
             # (decoded on first use: the translation may be another machine's)
             out.emit(f"(T[{w}] or decode_into({w}))()")

@@ -4060,13 +4060,19 @@ def build(cfg, M, bus, clock, devtab, ic):
     SIMPLE_OF = {h: name for name, h in OPR.items()}
     SIMPLE_OF.update({g_iab: "IAB", g_sca: "SCA", g_nop: "NOP"})
 
-    def classify(w):
-        """What the interpreter makes of word ``w``, for blocks.translate: ("mr", name,
-        extra), ("skip",), ("simple", name, cost), ("call", w, cost) or None."""
+    def classify(w, dp=None):
+        """What the interpreter makes of word ``w`` (in double precision mode or not:
+        ``dp``, None for the current mode), for blocks.translate: ("mr", name, extra),
+        ("skip",), ("simple", name, cost), ("call", w, cost), ("mode", dp, cost) for
+        DBL and SGL, or None."""
+        if dp is not None and dp != DP:
+            return in_mode(dp, classify, w)
         h = T[w] or decode_into(w)
         name = SIMPLE_OF.get(h)
         if name is not None:                # (an illegal word run as a NOP too)
             return ("simple", name, h.__defaults__[0])
+        if h is g_dbl or h is g_sgl:
+            return ("mode", h is g_dbl, h.__defaults__[0])
         op = (w >> 10) & 0o17
         if getattr(h, "stops", False) or op == 0o14:
             return None
@@ -4083,6 +4089,17 @@ def build(cfg, M, bus, clock, devtab, ic):
         if ft in (1, 3) and hasattr(h, "cost"):      # shifts, the 516's gate codes
             return ("call", w, h.cost)
         return None
+
+    def in_mode(dp, f, *args):
+        """f(*args) with the tables of double precision mode ``dp`` (a translation
+        going on past a DBL or SGL decodes the words after it in that mode)."""
+        nonlocal DP
+        keep = DP
+        DP = dp; retable()
+        try:
+            return f(*args)
+        finally:
+            DP = keep; retable()
 
     def step1():
         """One instruction by the interpreter (a block's way out at its first word)."""
@@ -4125,7 +4142,8 @@ def build(cfg, M, bus, clock, devtab, ic):
         r = translated.get(key, False)
         mach = MACH[(EXT, DP)]
         if r is False:
-            r = BLK.translate(p, dict(zip(range(p, end), key[-1])), classify, mach, seen)
+            r = BLK.translate(p, dict(zip(range(p, end), key[-1])), classify, mach, seen,
+                              M.__getitem__)
             if r is not None:
                 r = r[0], r[1][1] - p
             if len(translated) > 1 << 14:

@@ -370,3 +370,31 @@ def test_a_second_machine_runs_the_first_ones_blocks(monkeypatch):
     first = run_it(True, True)               # the block follows the skip, into LGR
     assert first == run_it(False, True)
     assert run_it(True, False) == run_it(False, False)
+
+
+PTR, PTR_A, PTR_B = 0o370, 0o371, 0o372
+
+
+@pytest.mark.parametrize("model,words", [("ddp116", None), ("h316", 32768)])
+@pytest.mark.parametrize("seed", range(10))
+def test_jumps_through_a_switched_pointer_same_both_ways(model, words, seed):
+    """A block goes on where a ``JMP*``'s pointer pointed when it was translated
+    (blocks._pointed) and leaves where it points elsewhere: here a pointer the
+    program switches between two places every turn, with DBL/SGL runs (the 516's
+    words after them decoded in the other mode) in between."""
+    mem, irqs, ready_every, limit = program(seed, model)
+    rng = random.Random(2000 + seed)
+    full = isa.MODELS[model].full_516
+    head = straight(rng, rng.randrange(1, 6), full) + [JMP | IND | PTR]
+    way_a = straight(rng, rng.randrange(1, 6), full) + [LDA | PTR_B, STA | PTR]
+    way_b = straight(rng, rng.randrange(1, 6), full) + [LDA | PTR_A, STA | PTR]
+    a = CODE + len(head)
+    b = a + len(way_a) + 1
+    end = b + len(way_b)
+    code = head + way_a + [JMP | CUR | (end & 0o777)] + way_b
+    code += [IRS | 0o77, JMP | CUR | (CODE & 0o777), HLT]
+    assert end - CODE < 0o600                 # (the code stays below SUB_AT)
+    mem[CODE] = code
+    mem[PTR] = [a if seed % 2 else b, a, b]
+    r = same_both_ways(model, mem, irqs, ready_every, limit, memory_words=words)
+    assert r["instructions"] > 50
