@@ -104,7 +104,8 @@ def _computer_amplifier(inv_prop: float, emf_per_v: float, dead_band: float,
                         hi_sw: float, lo_sw: float):
     """The amplifier of one axis in Computer Control as a function of filter output f,
     motor speed v and pot p (the limit switches included): a closure over the axis'
-    constants, since a step asks for it about twice per moving axis."""
+    constants.  ``ServoPlant._step`` has the same lines inline for the end state of
+    each moving axis (a call saved per axis and step); keep the two alike."""
     def drive(f: float, v: float, p: float) -> float:
         d = f * inv_prop - v * emf_per_v
         d = d if d >= -1.0 else -1.0
@@ -176,8 +177,9 @@ class ServoPlant:
         self._hi_sw = [h - _EPS for h in self._hi]
         self._lo_sw = [lo + _EPS for lo in self._lo]
         self._stick = [C.STICTION_SPEED * v for v in self._vmax]
-        self._cc_amps = [_computer_amplifier(*k) for k in zip(
-            self._inv_prop, self._emf_per_v, self._amp_db, self._hi_sw, self._lo_sw)]
+        self._cc_consts = list(zip(
+            self._inv_prop, self._emf_per_v, self._amp_db, self._hi_sw, self._lo_sw))
+        self._cc_amps = [_computer_amplifier(*k) for k in self._cc_consts]
         # per axis in Computer Control: the drive the amplifier gives for the state
         # the last step left (its end-of-step drive, when nothing clamped that state),
         # or None; the next step starts from it instead of asking again
@@ -492,14 +494,18 @@ class ServoPlant:
         has settled on its bridge error (within _EPS), with no speed, drive or
         current (within _EPS), and whose amplifier gives no drive, is settled and
         left out (in Computer Control marked idle; docs/hardware.md, 8)."""
-        co = self._coefficients(h)
+        co = self._coeffs.get(h) if C.BREAKER is self._coeff_breaker else None
+        if co is None:
+            co = self._coefficients(h)
         pos, vel, buf = self._pos, self._vel, self._buffer
         F1, F2, drive, arm, surge = self._f1, self._f2, self._drive, self._arm, self._surge
         computer = self._computer
         levers = None if computer else self.panel.levers.tolist()
-        amps = self._amplifiers(levers)
+        amps = self._cc_amps if computer and not self._tripped else self._amplifiers(levers)
         # the start drives the last step left, valid while it is Computer Control
-        start = self._d0 if amps is self._cc_amps else _NO_DRIVES
+        cc = amps is self._cc_amps
+        start = self._d0 if cc else _NO_DRIVES
+        cc_consts = self._cc_consts
         br = C.BREAKER
         run_amps, samps, kap = br.run_amps, br.surge_amps, self._kap
         Ee, Es = co.Ee, co.Es
@@ -534,6 +540,8 @@ class ServoPlant:
             if d0 == 0.0 and -stick[i] < v < stick[i]:
                 v = 0.0              # stiction: an unpowered crawl stops dead
             vmax = vmaxs[i]
+            if cc:
+                ip, ev, db, hs, ls = cc_consts[i]
             d = d0
             for corrected in (False, True):
                 # the closed form of _StepCoefficients with the drive d held
@@ -548,7 +556,18 @@ class ServoPlant:
                 if corrected:
                     d1 = None        # the amplifier not asked at the end state
                     break
-                d1 = amp(x2, xv, xp)
+                if cc:
+                    # the amplifier at the end state: _computer_amplifier inline (the
+                    # one call per moving axis and step)
+                    d1 = x2 * ip - xv * ev
+                    d1 = d1 if d1 >= -1.0 else -1.0
+                    d1 = d1 if d1 <= 1.0 else 1.0
+                    if not abs(x2) >= db:
+                        d1 *= 0.0
+                    if (xp >= hs and d1 > 0) or (xp <= ls and d1 < 0):
+                        d1 *= 0.0
+                else:
+                    d1 = amp(x2, xv, xp)
                 if d1 == d0:
                     break
                 if (d1 - d0 > _DRIVE_JUMP or d0 - d1 > _DRIVE_JUMP) and h > _MIN_STEP \
@@ -579,6 +598,7 @@ class ServoPlant:
         if peak > self.peak_current:
             self.peak_current, self.peak_time = peak, self._t + t_peak
         hi, lo, d_end = self._hi, self._lo, self._d0
+        dz, null = self._dz, list(self._null)
         for i, f1, f2, v, p, d, a, s, d1 in new:
             drive[i], arm[i], surge[i] = d, a, s
             # the limb stops at the end of travel
@@ -598,30 +618,29 @@ class ServoPlant:
                 d1 = None
             F1[i], F2[i], pos[i], vel[i] = f1, f2, p, v
             d_end[i] = d1
+            z = dz[i]
+            null[i] = (f2 > z, f2 < -z)
+        if new:
+            self._null = tuple(null)
         if start is _NO_DRIVES:      # not Computer Control: no start drive kept
             d_end[:] = _NO_DRIVES
         self._current = end_current
-        moving = [n[0] for n in new]
         if (peak > br.trip_amps or trip_at is not None) and not self._tripped:
             self._tripped = True
             self.trip_time = self._t + h
             self.trip_count += 1
-            for i in moving:         # the supply is open: no drive, no current
+            for n in new:            # the supply is open: no drive, no current
+                i = n[0]
                 drive[i] = arm[i] = surge[i] = 0.0
             self._current = 0.0
             d_end[:] = _NO_DRIVES
         # hand relay motors (open loop, fixed speed)
-        g, r = self._hand_dirs()
+        g, r = self._hand_dirs() if self._hand_bits or not computer or self._tripped \
+            else (0, 0)
         if g:
             self.grip = min(C.HAND.grip_max, max(0.0, self.grip + g * C.HAND.grip_rate * h))
         if r:
             self.rotation += r * C.HAND.rotation_rate * h
-        if moving:
-            dz, null = self._dz, list(self._null)
-            for i in moving:
-                f, z = F2[i], dz[i]
-                null[i] = (f > z, f < -z)
-            self._null = tuple(null)
         # at rest?  settle tiny residues so that rest is exactly rest
         self._quiet = False
         if r or any(drive) or any(vel):
