@@ -92,12 +92,27 @@ class _StepCoefficients:
         self.Es = math.exp(-h / br.surge_tau)
 
 
-def _limited(d: float, p: float, hi_sw: float, lo_sw: float) -> float:
-    """The limit switches in series with the motor: they block motion out of range
-    only."""
-    if (p >= hi_sw and d > 0) or (p <= lo_sw and d < 0):
-        d *= 0.0
-    return d
+def _no_drive(f: float, v: float, p: float) -> float:
+    """The amplifiers with the breaker open."""
+    return 0.0
+
+
+_NO_AMPS = [_no_drive] * C.N_AXES
+
+
+def _manual_amplifier(lever: float, hi_sw: float, lo_sw: float):
+    """The amplifier of one axis in Manual mode for one lever setting: the lever is
+    the drive (0 within LEVER_DEAD_BAND of neutral, no EMF term); the limit
+    switches in series with the motor block motion out of range only."""
+    d = lever if lever >= -1.0 else -1.0
+    d = d if d <= 1.0 else 1.0
+    d *= 1.0 if abs(lever) >= C.LEVER_DEAD_BAND else 0.0
+
+    def drive(f: float, v: float, p: float) -> float:
+        if (p >= hi_sw and d > 0) or (p <= lo_sw and d < 0):
+            return d * 0.0
+        return d
+    return drive
 
 
 def _computer_amplifier(inv_prop: float, emf_per_v: float, dead_band: float,
@@ -112,7 +127,7 @@ def _computer_amplifier(inv_prop: float, emf_per_v: float, dead_band: float,
         d = d if d <= 1.0 else 1.0
         if not abs(f) >= dead_band:      # dead band: SCRs not fired
             d *= 0.0
-        if (p >= hi_sw and d > 0) or (p <= lo_sw and d < 0):   # as _limited
+        if (p >= hi_sw and d > 0) or (p <= lo_sw and d < 0):   # limit switches
             d *= 0.0
         return d
     return drive
@@ -180,6 +195,8 @@ class ServoPlant:
         self._cc_consts = list(zip(
             self._inv_prop, self._emf_per_v, self._amp_db, self._hi_sw, self._lo_sw))
         self._cc_amps = [_computer_amplifier(*k) for k in self._cc_consts]
+        self._manual_levers = None     # the lever setting _manual_amps are for
+        self._manual_amps = None
         # per axis in Computer Control: the drive the amplifier gives for the state
         # the last step left (its end-of-step drive, when nothing clamped that state),
         # or None; the next step starts from it instead of asking again
@@ -443,26 +460,19 @@ class ServoPlant:
             return g, r
         return self.panel.grip, self.panel.rotate
 
-    def _drive_of(self, i: int, f: float, v: float, p: float, levers) -> float:
-        """The amplifier's output for axis i with filter output f, motor speed v and
-        pot p (and the limits)."""
-        if self._tripped:
-            return 0.0
-        if self._computer:
-            return self._cc_amps[i](f, v, p)
-        lv = levers[i]
-        d = lv if lv >= -1.0 else -1.0
-        d = d if d <= 1.0 else 1.0
-        d *= 1.0 if abs(lv) >= C.LEVER_DEAD_BAND else 0.0
-        return _limited(d, p, self._hi_sw[i], self._lo_sw[i])
-
     def _amplifiers(self, levers) -> list:
         """Per axis the drive as a function of (f, v, p) for a step with the inputs
-        as they are."""
-        if self._computer and not self._tripped:
+        as they are (levers: the panel's, as a list, in Manual mode)."""
+        if self._tripped:
+            return _NO_AMPS
+        if self._computer:
             return self._cc_amps
-        drive_of = self._drive_of
-        return [lambda f, v, p, i=i: drive_of(i, f, v, p, levers) for i in range(C.N_AXES)]
+        key = tuple(levers)
+        if key != self._manual_levers:
+            self._manual_levers = key
+            self._manual_amps = [_manual_amplifier(*k) for k in zip(
+                levers, self._hi_sw, self._lo_sw)]
+        return self._manual_amps
 
     def _still_quiet(self) -> bool:
         """Re-check after a jump could be disturbed by direct panel changes."""
