@@ -11,13 +11,18 @@ instruction of the program itself.
 """
 from __future__ import annotations
 
-import heapq
-import itertools
+from heapq import heappop, heappush
 
 NEVER = 1 << 62
 
 
 class Event:
+    """A callback due at ``time``; ``alive`` until it runs or is cancelled.
+
+    The queue holds (time, seq, event) entries, compared as tuples; an entry whose
+    seq is no longer its event's is dead.  That lets a device reuse one Event for
+    every start of its timer (Device.start_timer): no object per start, and a
+    cancelled start left in the queue never fires."""
     __slots__ = ("time", "seq", "callback", "alive", "name")
 
     def __init__(self, time, seq, callback, name):
@@ -40,8 +45,8 @@ class Clock:
     def __init__(self, cycle_us: float = 1.72):
         self.cycle_us = cycle_us
         self.now = 0
-        self._queue: list[Event] = []
-        self._seq = itertools.count()
+        self._queue: list[tuple[int, int, Event]] = []
+        self._seq = 0           # scheduling order: events due at one time run in it
         self.next_time = NEVER
         # Counts every scheduling, cancelling and dispatching: the CPU's wait-loop
         # skip needs to know that nothing happened between two turns of a loop.
@@ -49,6 +54,9 @@ class Clock:
         # Called with the new due time when an event earlier than every pending one
         # is scheduled; the CPU uses it to stop its inner loop in time.
         self.wake = lambda t: None
+        # Called with its due time when the earliest pending event is cancelled (the
+        # CPU need not stop for it).
+        self.unwake = lambda t: None
 
     # --- conversions -------------------------------------------------------------
     @property
@@ -64,28 +72,47 @@ class Clock:
 
     # --- scheduling ---------------------------------------------------------------
     def at(self, time: int, callback, name: str = "") -> Event:
-        ev = Event(max(time, self.now), next(self._seq), callback, name)
-        self.changes += 1
-        heapq.heappush(self._queue, ev)
-        if ev.time < self.next_time:
-            self.next_time = ev.time
-            self.wake(ev.time)
+        ev = Event(time, 0, callback, name)
+        self.schedule(ev, time)
         return ev
 
     def after(self, delay: int, callback, name: str = "") -> Event:
         return self.at(self.now + delay, callback, name)
 
+    def schedule(self, ev: Event, time: int) -> None:
+        """(Re)schedule ``ev`` (not pending) at ``time``, or now if that is past."""
+        if time < self.now:
+            time = self.now
+        seq = self._seq
+        self._seq = seq + 1
+        ev.time = time
+        ev.seq = seq
+        ev.alive = True
+        self.changes += 1
+        heappush(self._queue, (time, seq, ev))
+        if time < self.next_time:
+            self.next_time = time
+            self.wake(time)
+
     def cancel(self, ev: Event | None) -> None:
         if ev is not None and ev.alive:
             ev.alive = False
             self.changes += 1
-            self._prune()
+            t = ev.time
+            if t == self.next_time:
+                self._prune()
+                if self.next_time != t:
+                    self.unwake(t)
 
     def _prune(self):
         q = self._queue
-        while q and not q[0].alive:
-            heapq.heappop(q)
-        self.next_time = q[0].time if q else NEVER
+        while q:
+            time, seq, ev = q[0]
+            if ev.alive and ev.seq == seq:
+                self.next_time = time
+                return
+            heappop(q)
+        self.next_time = NEVER
 
     def run_due(self) -> None:
         """Dispatch every event due at or before ``now``, in time order.
@@ -95,15 +122,22 @@ class Clock:
         """
         q = self._queue
         current = self.now
-        while q and q[0].time <= current:
-            ev = heapq.heappop(q)
-            if ev.alive:
+        while q:
+            time, seq, ev = q[0]
+            if not (ev.alive and ev.seq == seq):
+                heappop(q)                  # cancelled
+            elif time <= current:
+                heappop(q)
                 ev.alive = False
                 self.changes += 1
-                self.now = ev.time
+                self.now = time
                 ev.callback()
+            else:
+                self.next_time = time
+                break
+        else:
+            self.next_time = NEVER
         self.now = current
-        self._prune()
 
     def pending(self):
-        return sorted(e for e in self._queue if e.alive)
+        return sorted(ev for _, seq, ev in self._queue if ev.alive and ev.seq == seq)

@@ -76,6 +76,7 @@ def build(cfg, M, bus, clock, devtab, ic):
     A = 0; B = 0; P = 0; C = 0; SC = 0
     cyc = 0                 # machine time in half-cycles (mirrored into clock.now)
     stop = 0                # the inner loop runs while cyc < stop
+    cap = 0                 # what run() bounds stop by, events aside (unwake)
     PI = False; enb = 0; mask = 0
     EXT = False; ext_off = False; pme = False; DP = False
     SS = 0                  # sense switches as skip-test bits ('20 SS1 .. '02 SS4)
@@ -4273,7 +4274,7 @@ def build(cfg, M, bus, clock, devtab, ic):
 
     def run(limit, bps=(), tracer=None, max_instr=None):
         """Run until HLT, a stop, a breakpoint or machine time ``limit``."""
-        nonlocal halted, reason, stop, enb, PI, cyc, start_held, loop_seen, wl_p, wl_hit, EP
+        nonlocal halted, reason, stop, cap, enb, PI, cyc, start_held, loop_seen, wl_p, wl_hit, EP
         halted = False; reason = ""
         EP += 1                 # memory may have been written from outside since
         loop_seen = wl_p = wl_hit = -1    # loops are skipped once seen whole in this run
@@ -4281,6 +4282,8 @@ def build(cfg, M, bus, clock, devtab, ic):
             retable()
         slow = bool(bps) or tracer is not None
         counted = max_instr is not None
+        if not slow and not counted:
+            return run_free(limit)
         first = True            # a breakpoint at the starting P does not stop at once
         while True:
             if clock.next_time <= cyc:
@@ -4307,12 +4310,13 @@ def build(cfg, M, bus, clock, devtab, ic):
             whole = not counted     # blocks and skips (inner), or inner_counted
             if enb == 1:
                 enb = 2
-                stop = cyc + 1
+                stop = cap = cyc + 1
             elif counted and slow:
-                stop = min(cyc + 1, limit)
+                stop = cap = min(cyc + 1, limit)
             else:
-                stop = min(limit, clock.next_time)
+                cap = limit
                 if not counted:
+                    stop = min(limit, clock.next_time)
                     if wl_hit >= 0:
                         wait_loop(stop)
                 elif skip_ok and max_instr - ic[0] > COUNTED_MARGIN:
@@ -4320,8 +4324,11 @@ def build(cfg, M, bus, clock, devtab, ic):
                     # than are left fit in (none costs less than a fetch; a skip ends
                     # at most one past its stop): the run still ends after exactly
                     # max_instr, one round at a time
-                    stop = min(stop, cyc + ISA.FETCH * (max_instr - ic[0] - COUNTED_MARGIN))
+                    cap = min(limit, cyc + ISA.FETCH * (max_instr - ic[0] - COUNTED_MARGIN))
+                    stop = min(cap, clock.next_time)
                     whole = True
+                else:
+                    stop = min(limit, clock.next_time)
             if slow:
                 inner_slow(bps, tracer, first)
                 if halted and reason.startswith("breakpoint"):
@@ -4337,14 +4344,81 @@ def build(cfg, M, bus, clock, devtab, ic):
         clock.now = cyc
         return reason
 
+    def run_free(limit):
+        """run() with no breakpoint, tracer or instruction count: the common case,
+        on the path a device event takes (one pass per event), so with the inner
+        loop (inner()) written into it rather than called."""
+        nonlocal P, cyc, stop, cap, enb, PI, halted, reason, start_held
+        m = M
+        pm = pmask
+        while True:
+            nt = clock.next_time
+            if nt <= cyc:
+                clock.now = cyc
+                clock.run_due()
+                clock.now = cyc
+                nt = clock.next_time
+            if halted:
+                if reason == "HLT" and start_held:
+                    # halted while START is down: the release restarts the machine
+                    start_held = False
+                    cyc = max(cyc, start_release)
+                    halted = False; reason = ""
+                    continue
+                break
+            if cyc >= limit:
+                reason = "limit"
+                break
+            if PI and enb == 0 and (bus.requests & mask or start_req):
+                interrupt()
+                continue
+            if enb == 1:
+                enb = 2
+                stop = cap = cyc + 1
+            else:
+                cap = limit
+                stop = nt if nt < limit else limit
+                if wl_hit >= 0:
+                    wait_loop(stop)
+            count = 0
+            while cyc < stop:
+                b = BT[P]
+                if b is None:
+                    w = m[P]
+                    P = (P + 1) & pm
+                    h = T[w]
+                    if h is None:
+                        h = decode_into(w)  # first execution of this word
+                    cyc += h()
+                    count += 1
+                else:
+                    b()                     # a block, or unk()
+            ic[0] += count
+            if enb == 2:
+                enb = 0
+                PI = True
+        clock.now = cyc
+        return reason
+
     def wake(t):
         nonlocal stop
         if t < stop:
             stop = t
 
-    def irq_wake():
+    def unwake(t):
+        """The event due at ``t``, the earliest, was cancelled: if the inner loop was
+        to stop for it, it runs on to the next one (or run()'s bound) instead."""
         nonlocal stop
-        stop = 0
+        if t and stop == t:
+            nt = clock.next_time
+            stop = cap if cap < nt else nt
+
+    def irq_wake():
+        # a request can be taken only with interrupts enabled and its mask bit set;
+        # PI and the mask change only in run() (ENB) or with a stop of their own (SMK)
+        nonlocal stop
+        if PI and bus.requests & mask:
+            stop = 0
 
     def steal(half):
         nonlocal cyc
@@ -4409,6 +4483,7 @@ def build(cfg, M, bus, clock, devtab, ic):
     assert set(BLK.FREE) <= set(CELLS)
 
     clock.wake = wake
+    clock.unwake = unwake
     bus.on_irq = irq_wake
     return dict(run=run, get=get, put=put, steal=steal, press_start=press_start,
                 master_clear=master_clear, pc=pc_now,

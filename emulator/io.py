@@ -8,6 +8,8 @@ when the SMK mask has that bit set (the Series 16 standard interrupt through '63
 """
 from __future__ import annotations
 
+from .clock import Event
+
 
 class Device:
     """Base class: a device with no function codes does nothing and never skips."""
@@ -16,7 +18,7 @@ class Device:
     addresses: tuple[int, ...] = ()
     mask_bit = 0  # SMK bit ('100000 .. '000001) of this device's interrupt
 
-    _event = None
+    _timer = None       # this device's one Event, reused by every start of its timer
 
     def attach(self, bus: "Bus") -> None:
         self.bus = bus
@@ -30,22 +32,24 @@ class Device:
     # --- one pending event per device: all most devices need --------------------------
     def start_timer(self, delay: int, callback, name: str = "") -> None:
         """Call ``callback`` ``delay`` half-cycles from now (replacing a pending one)."""
-        self.stop_timer()
-        self._on_timer = callback
-        self._event = self.clock.after(delay, self._timer_fired, name or self.name)
-
-    def _timer_fired(self):
-        self._event = None
-        self._on_timer()
+        ev = self._timer
+        if ev is None:
+            ev = self._timer = Event(0, 0, callback, name or self.name)
+            ev.alive = False
+        elif ev.alive:
+            self.clock.cancel(ev)
+        ev.callback = callback
+        ev.name = name or self.name
+        self.clock.schedule(ev, self.clock.now + delay)
 
     def stop_timer(self) -> None:
-        if self._event is not None:
-            self.clock.cancel(self._event)
-            self._event = None
+        ev = self._timer
+        if ev is not None and ev.alive:
+            self.clock.cancel(ev)
 
     @property
     def timer_running(self) -> bool:
-        return self._event is not None
+        return self._timer is not None and self._timer.alive
 
     def ocp(self, fn: int, dev: int) -> None:
         self.bus.unknown(self, "OCP", fn, dev)
