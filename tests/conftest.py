@@ -3,10 +3,12 @@ from __future__ import annotations
 
 import copy
 import gc
+import pickle
 from pathlib import Path
 
 import pytest
 
+import assembler.build
 import tools.boot
 
 
@@ -30,10 +32,29 @@ def _memo(real):
     return build_image
 
 
+def _assembled(real):
+    """``assemble`` as ``assembler.build`` calls it (``asm``, ``link``, ``boot`` and
+    tools.load_order), remembered by its whole input: each file's name and text, the
+    machine, the options.  The command-line tests assemble the program's sixteen files
+    again and again; each call gets its own copy of the result (a pickle of it, made
+    once: a third of the time of copy.deepcopy, a sixth of assembling again)."""
+    results = {}
+
+    def assemble(sources, machine, **options):
+        key = (tuple(tuple(s) for s in sources), machine, tuple(sorted(options.items())))
+        if key in results:
+            return pickle.loads(results[key])
+        result = real(sources, machine, **options)
+        results[key] = pickle.dumps(result, pickle.HIGHEST_PROTOCOL)
+        return result
+    return assemble
+
+
 @pytest.fixture(scope="session", autouse=True)
 def assembled_once():
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(tools.boot, "build_image", _memo(tools.boot.build_image))
+        mp.setattr(assembler.build, "assemble", _assembled(assembler.build.assemble))
         yield
 
 
