@@ -9,7 +9,6 @@ column the person typed, so diagnostics point at their text, not at ours.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cached_property
 
 CARD_WIDTH = 80
 TEXT_END = 72          # BCI text must end here; the listing on an ASR-33 shows 72 columns
@@ -62,6 +61,8 @@ class Card:
     indirect: bool = False       # '*' right after the mnemonic
     opfield_ok: bool = True      # False: blank-led, too long or junk -> flag O
     variable: str = ""           # columns 12-80 exactly as punched
+    #: the variable field as DAP takes it: from column 12 to the first blank
+    operand: str = field(default="", init=False)
     notes: list[tuple[int, str]] = field(default_factory=list)  # (col, warning)
 
     def source_col(self, card_col: int) -> int:
@@ -69,12 +70,6 @@ class Card:
         if 1 <= card_col <= len(self.colmap):
             return self.colmap[card_col - 1]
         return card_col if not self.colmap else self.colmap[-1] + (card_col - len(self.colmap))
-
-    @cached_property
-    def operand(self) -> str:
-        """The variable field as DAP takes it: from column 12 to the first blank (read
-        once the card is cut: read_card sets the variable field first)."""
-        return self.variable.split(" ", 1)[0]
 
 
 def read_card(file: str, line: int, source: str) -> Card:
@@ -138,7 +133,8 @@ def read_card(file: str, line: int, source: str) -> Card:
     if text[10] != " " and len(text[5:11].split(" ", 1)[0]) < 6:
         notes.append((11, "column 11 is ignored by DAP-16"))
     card.variable = text[11:CARD_WIDTH]
-    op_end = 12 + len(card.variable.split(" ", 1)[0])
+    card.operand = card.variable.split(" ", 1)[0]
+    op_end = 12 + len(card.operand)
     if card.variable[:1] != " " and op_end > TEXT_END + 1:
         notes.append((TEXT_END + 1, "the variable field runs into columns 73-80; DAP-16 reads "
                       "it (so a sequence number there must be separated by a blank)"))
