@@ -54,6 +54,7 @@ _EPS = 1e-9
 _DRIVE_JUMP = 0.1
 _MIN_STEP = 50e-6
 _NO_DRIVES = (None,) * C.N_AXES
+_ALL_AXES = tuple(range(C.N_AXES))
 
 
 class _StepCoefficients:
@@ -70,7 +71,7 @@ class _StepCoefficients:
     ramp and exp(-s/tm) from rest); the breaker's exponentials over h too."""
 
     __slots__ = ("E", "ahE", "c1", "r1", "e1", "c2", "r2", "e2", "M", "mw", "Ee", "Es",
-                 "h")
+                 "h", "terms")
 
     def __init__(self, h: float, br) -> None:
         a = 1.0 / C.FILTER_TAU
@@ -90,6 +91,9 @@ class _StepCoefficients:
         self.mw = tm * (1.0 - M)
         self.Ee = math.exp(-h / br.current_tau)
         self.Es = math.exp(-h / br.surge_tau)
+        # all of them in the order _step unpacks them
+        self.terms = (self.E, self.ahE, self.M, self.mw, self.c1, self.r1, self.e1,
+                      self.c2, self.r2, self.e2, self.Ee, self.Es)
 
 
 def _no_drive(f: float, v: float, p: float) -> float:
@@ -175,6 +179,7 @@ class ServoPlant:
         # per axis: settled in Computer Control with no drive, so left out of the
         # steps until its buffer, the mode or the breaker changes
         self._idle = [False] * C.N_AXES
+        self._active = None                # the axes not idle (a tuple), or None: ask _idle
         self._t_last = 0.0
         self._quiet = False
         # called when an operator's input (lever, hand switch, breaker) may set a
@@ -250,12 +255,14 @@ class ServoPlant:
         i = C.axis_index(axis)
         self._buffer[i] = float(c)
         self._idle[i] = False
+        self._active = None
         self._quiet = False
 
     def set_computer_control(self, on: bool, t: float) -> None:
         self.advance_to(t)
         self._computer = bool(on)
         self._idle = [False] * C.N_AXES
+        self._active = None
         self._quiet = False
 
     def set_hand(self, bits: int, t: float) -> None:
@@ -298,6 +305,7 @@ class ServoPlant:
         self._arm[:] = [0.0] * C.N_AXES
         self._drive[:] = [0.0] * C.N_AXES
         self._idle = [False] * C.N_AXES
+        self._active = None
         self._disturbed()
 
     def set_lever(self, axis: int | str, value: float, t: float | None = None) -> None:
@@ -518,17 +526,19 @@ class ServoPlant:
         cc_consts = self._cc_consts
         br = C.BREAKER
         run_amps, samps, kap = br.run_amps, br.surge_amps, self._kap
-        Ee, Es = co.Ee, co.Es
         stick, vmaxs = self._stick, self._vmax
-        idle = self._idle if computer else None
+        if computer:                 # the axes not idle
+            idle = self._idle
+            axes = self._active
+            if axes is None:
+                axes = self._active = tuple(i for i in _ALL_AXES if not idle[i])
+        else:
+            idle, axes = None, _ALL_AXES
         new = []                     # per moving axis: (i, its state at the end)
         c0 = ce = cs = 0.0           # breaker current: c0 + ce e^(-s/tau_a) + cs e^(-s/tau_s)
         tm = C.MOTOR_TAU
-        E, ahE, M, mw = co.E, co.ahE, co.M, co.mw
-        c1, r1, e1, c2, r2, e2 = co.c1, co.r1, co.e1, co.c2, co.r2, co.e2
-        for i in range(C.N_AXES):
-            if idle is not None and idle[i]:
-                continue
+        E, ahE, M, mw, c1, r1, e1, c2, r2, e2, Ee, Es = co.terms
+        for i in axes:
             b, p, v, f1, f2 = buf[i], pos[i], vel[i], F1[i], F2[i]
             u = b - p
             amp = amps[i]
@@ -546,6 +556,7 @@ class ServoPlant:
                     self._set_null(i)
                 if idle is not None:
                     idle[i] = True
+                    self._active = None
                 continue
             if d0 == 0.0 and -stick[i] < v < stick[i]:
                 v = 0.0              # stiction: an unpowered crawl stops dead
