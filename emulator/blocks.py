@@ -39,6 +39,8 @@ BLOCK_ID = 2 << 48        # marker of the block's id: BLOCK_ID + offset (core.bu
 MARKED = RELOC >> 1       # constants from here on are markers (an offset may be < 0)
 HLT_WORD = 0              # HLT: a path that reaches one is not the one a block follows
 TURNS = "@turns"          # in a way out: the whole turns a looping block made (translate)
+LAST = "@last"            # the start of a block's last instruction (translate)
+SWAP = "A, B = B, A"
 
 # bodies of the memory-reference instructions that neither branch nor skip, in terms
 # of ``ea`` (the effective address) and the register names of core.build; a store
@@ -113,6 +115,11 @@ class _Writer:
         self.acc = 0          # half-cycles from the block's start to this instruction
         self.n = 0            # instructions before this one
         self.ea = None        # the constant written for ``ea`` in this instruction
+        # IAB swaps the names: while ``swapped``, the local A holds the machine's B
+        # and B its A (the source is written with the names exchanged); a way out,
+        # or a call of code that reads the registers, swaps them back first
+        self.swapped = False
+        self.varied = False   # an instruction of varying cost is in the block (DIV, NRM)
 
     def pos(self, a):
         """An address that follows from the block's place (not one a sector-0
@@ -122,20 +129,30 @@ class _Writer:
     def emit(self, text, indent=2):
         if self.ea is not None:
             text = re.sub(r"\bea\b", self.ea, text)
+        if self.swapped:
+            text = re.sub(r"\b[AB]\b", lambda m: "B" if m.group() == "A" else "A", text)
         for ln in text.split("\n"):
             if ln:
                 self.lines.append("    " * indent + ln)
+
+    def unswap(self):
+        """A and B back under their own names (before a call that reads them)."""
+        if self.swapped:
+            self.emit(SWAP)
+            self.swapped = False
 
     def leave(self, p_expr, acc, n, indent):
         """Leave the block with P = p_expr after ``n`` instructions costing ``acc``."""
         if isinstance(p_expr, int):           # (a str is written as it is)
             p_expr = self.pos(p_expr)
-        self.emit(f"P = {p_expr}\ncyc += {acc}{TURNS}\nic[0] += {n}{TURNS}\nreturn", indent)
+        self.emit((f"{SWAP}\n" if self.swapped else "")
+                  + f"P = {p_expr}\ncyc += {acc}{TURNS}\nic[0] += {n}{TURNS}\nreturn", indent)
 
     def leave_before(self, a, indent):
         """Leave before the instruction at ``a`` (the interpreter runs it)."""
         if self.n == 0:
-            self.emit(f"{TURNS}\nP = {self.pos(a)}\nreturn step1()", indent)
+            self.emit((f"{SWAP}\n" if self.swapped else "")
+                      + f"{TURNS}\nP = {self.pos(a)}\nreturn step1()", indent)
         else:
             self.leave(a, self.acc, self.n, indent)
 
@@ -234,6 +251,8 @@ def _mr(kind, w, a, mach, out, words, seen, peek):
         n = _ea_source(w, a, mach, out)
     total = out.acc + cost + n
     if name in MR_PLAIN:
+        if name in ("DAD", "DSB"):
+            out.unswap()                       # dpadd reads the registers
         hit = None
         for ln in MR_PLAIN[name].split("\n"):
             if ln.startswith("STORE "):
@@ -369,6 +388,7 @@ def _tail(w, a, mach, out):
     loop core.py skips...): its interpreter handler, called where the interpreter
     would call it (P past it, the time at its start); whatever it does to P, the
     time, the tables or ``stop`` takes effect after the block."""
+    out.unswap()
     out.emit(f"cyc += {out.acc}\nic[0] += {out.n + 1}\nP = {out.pos((a + 1) & mach.pmask)}\n"
              f"cyc += (T[{w}] or decode_into({w}))()\nreturn")
     out.n += 1
@@ -399,10 +419,22 @@ def translate(start, words, classify, mach, seen=lambda a: 0, peek=None):
             last_at = at
             a += 1
             break
-        if kind[0] == "mr":
+        if kind[0] == "vary":                 # DIV, NRM: the interpreter's handler, its
+            # cost beyond ``kind[1]`` added to the time; the block goes on only if its
+            # last instruction still starts before ``stop``
+            out.unswap()
+            out.emit(f"P = {out.pos((a + 1) & mach.pmask)}\n"
+                     f"cyc += (T[{w}] or decode_into({w}))() - {kind[1]}\n"
+                     f"if cyc + {LAST} >= stop:")
+            out.leave((a + 1) & mach.pmask, at + kind[1], out.n + 1, 3)
+            out.acc += kind[1]; out.n += 1
+            out.varied = True
+            last_at = at
+        elif kind[0] == "mr":
             r = _mr(kind, w, a, mach, out, words, seen, peek)
             out.ea = None
-            if r == "loop" and dp != mach.dp:     # back to the start in another mode
+            if r == "loop" and (dp != mach.dp or out.varied):
+                # back to the start in another mode, or turns of varying length
                 out.leave(start, out.acc, out.n, 2)
                 r = "end"
             if r is False:
@@ -424,6 +456,11 @@ def translate(start, words, classify, mach, seen=lambda a: 0, peek=None):
             last_at = at
             a = _skip(w, a, mach, out, words, seen)
             continue
+        elif kind[0] == "simple" and kind[1] == "IAB":
+            out.emit("SC = B & 0o77")         # (A and B: their names exchanged)
+            out.swapped = not out.swapped
+            out.acc += kind[2]; out.n += 1
+            last_at = at
         elif kind[0] == "simple":
             out.emit(SIMPLE[kind[1]])
             out.acc += kind[2]; out.n += 1
@@ -435,6 +472,7 @@ def translate(start, words, classify, mach, seen=lambda a: 0, peek=None):
             dp = kind[1]
         elif kind[0] == "call":               # a fixed-cost handler, called as it is
             # (decoded on first use: the translation may be another machine's)
+            out.unswap()
             out.emit(f"(T[{w}] or decode_into({w}))()")
             out.acc += kind[2]; out.n += 1
             last_at = at
@@ -445,6 +483,9 @@ def translate(start, words, classify, mach, seen=lambda a: 0, peek=None):
         return None
     if end is None:                           # ran into something else: fall through
         out.leave(a, out.acc, out.n, 2)
+    elif end == "loop":
+        out.unswap()                          # the next turn starts with A and B as named
+    out.lines = [ln.replace(LAST, str(last_at)) for ln in out.lines]
     ident = BLOCK_ID + start - out.sector
     src = [f"def {block_name(start - out.sector, mach)}():",
            f"    nonlocal {', '.join(REGISTERS)}",

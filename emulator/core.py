@@ -4074,11 +4074,15 @@ def build(cfg, M, bus, clock, devtab, ic):
             return ("simple", name, h.__defaults__[0])
         if h is g_dbl or h is g_sgl:
             return ("mode", h is g_dbl, h.__defaults__[0])
+        if h is g_nrm:
+            return ("vary", h.__defaults__[0])
         op = (w >> 10) & 0o17
         if getattr(h, "stops", False) or op == 0o14:
             return None
         if op:
             name = h.mr
+            if name == "DIV":                # fetch, then the divide's steps
+                return ("vary", ISA.FETCH)
             if name == "LDX":
                 return ("mr", name, ISA.LDX_EXTRA)
             if name in DP_NAMES:
