@@ -27,6 +27,7 @@ COMMON_BASE = 0o37600
 NO_OPERAND = {"ABS", "REL", "LOAD", "FIN", "MOR", "EJCT", "LIST", "NLST", "CF1", "CF3",
               "CF4", "CF5", "EXD", "LXD", "ELSE", "ENDC", "END"}
 OPERAND_CLASSES = {MR, SHIFT, IO}
+_LABEL_ENDS = frozenset("+-,=")     # a label stops at the first of these (flag F)
 
 
 @dataclass
@@ -271,7 +272,7 @@ class Assembler(PseudoOps, MachineOps):
         if is_digits(name):
             self.flag("L", 1, f"{name!r}: a label made of digits is a number, not a symbol")
             return
-        if any(c in "+-,=" for c in name):
+        if not _LABEL_ENDS.isdisjoint(name):
             self.flag("F", 1, f"{name!r} is not a valid label")
             for i, c in enumerate(name):         # DAP keeps the part before the delimiter
                 if c in "+-,=":

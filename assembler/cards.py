@@ -53,6 +53,7 @@ class Card:
     file: str
     line: int                    # 1-based line number in its file
     text: str                    # the card image, upper case, padded to 80
+    # card column -> typed column (expand_backslashes); empty: the same columns
     colmap: list[int] = field(repr=False, default_factory=list)
     source: str = ""             # the line as typed
     kind: str = "statement"      # statement | comment | blank | deleted
@@ -75,7 +76,10 @@ class Card:
 def read_card(file: str, line: int, source: str) -> Card:
     """Turn one source line into a Card, recording the column traps as notes."""
     raw = source.rstrip("\r\n")
-    text, colmap = expand_backslashes(raw.upper())
+    # a line without a backslash keeps its columns: no map (source_col gives them back)
+    text, colmap = raw.upper(), []
+    if "\\" in text:
+        text, colmap = expand_backslashes(text)
     notes: list[tuple[int, str]] = []
     if "\t" in text:
         notes.append((text.index("\t") + 1,
