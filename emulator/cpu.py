@@ -23,6 +23,16 @@ class CPUConfig:
         self.protect_keyin = model.protect_keyin if protect_keyin is None else protect_keyin
 
 
+def _register(name: str, settable: bool = True) -> property:
+    """The core's register ``name`` as an attribute of the CPU."""
+    def get(self):
+        return self._core["get"](name)
+
+    def put(self, value):
+        self._core["put"](name, value)
+    return property(get, put if settable else None)
+
+
 class CPU:
     """Registers and control of one processor.  Memory is a plain list of words."""
 
@@ -39,17 +49,11 @@ class CPU:
         self._core["master_clear"]()
         bus.cpu = self
 
-    # registers as attributes, for the monitor and tests
-    def __getattr__(self, name):
-        if name in ("a", "b", "x", "p", "c", "sc", "mask", "pi", "ext", "dp"):
-            return self._core["get"](name.upper())
-        raise AttributeError(name)
-
-    def __setattr__(self, name, value):
-        if name in ("a", "b", "x", "p", "c", "sc", "mask", "pi"):
-            self._core["put"](name.upper(), value)
-        else:
-            object.__setattr__(self, name, value)
+    # registers as attributes, for the monitor and tests (properties: a plain
+    # attribute look-up, not a failed one and then __getattr__)
+    a, b, x, p, c, sc, mask, pi = (_register(r) for r in REGISTERS)
+    ext = _register("EXT", settable=False)
+    dp = _register("DP", settable=False)
 
     @property
     def cycles(self) -> int:
