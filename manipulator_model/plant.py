@@ -70,8 +70,7 @@ class _StepCoefficients:
     (a = 1/FILTER_TAU; c, r, e the sections' responses to a unit constant, a unit
     ramp and exp(-s/tm) from rest); the breaker's exponentials over h too."""
 
-    __slots__ = ("E", "ahE", "c1", "r1", "e1", "c2", "r2", "e2", "M", "mw", "Ee", "Es",
-                 "h", "terms")
+    __slots__ = ("terms",)
 
     def __init__(self, h: float, br) -> None:
         a = 1.0 / C.FILTER_TAU
@@ -80,20 +79,13 @@ class _StepCoefficients:
         E = math.exp(-a * h)
         M = math.exp(-m * h)
         q = a / (a - m)
-        self.h = h
-        self.E, self.ahE, self.M = E, a * h * E, M
-        self.c1 = 1.0 - E
-        self.r1 = h - (1.0 - E) / a
-        self.e1 = q * (M - E)
-        self.c2 = 1.0 - E - a * h * E
-        self.r2 = h - 2.0 / a + (2.0 / a + h) * E
-        self.e2 = q * q * (M - E) - q * a * h * E
-        self.mw = tm * (1.0 - M)
-        self.Ee = math.exp(-h / br.current_tau)
-        self.Es = math.exp(-h / br.surge_tau)
-        # all of them in the order _step unpacks them
-        self.terms = (self.E, self.ahE, self.M, self.mw, self.c1, self.r1, self.e1,
-                      self.c2, self.r2, self.e2, self.Ee, self.Es)
+        # in the order _step unpacks them
+        self.terms = (
+            E, a * h * E, M, tm * (1.0 - M),                      # E ahE M mw
+            1.0 - E, h - (1.0 - E) / a, q * (M - E),               # c1 r1 e1
+            1.0 - E - a * h * E, h - 2.0 / a + (2.0 / a + h) * E,  # c2 r2
+            q * q * (M - E) - q * a * h * E,                       # e2
+            math.exp(-h / br.current_tau), math.exp(-h / br.surge_tau))   # Ee Es
 
 
 def _no_drive(f: float, v: float, p: float) -> float:
