@@ -1,7 +1,6 @@
 """Session-wide fixtures of the whole suite."""
 from __future__ import annotations
 
-import copy
 import gc
 import pickle
 from pathlib import Path
@@ -12,49 +11,51 @@ import assembler.build
 import tools.boot
 
 
-def _memo(real):
-    """``build_image`` remembered by what it reads (each file's bytes, the machine
-    model, the memory size): the suite boots the same program in-process dozens of
-    times (``ddp116 boot``, ``profile``, ``plot`` through ``tools.cli.main``).  Each
-    call gets its own copy of the image, as a fresh assembly would give it; a build
-    that fails is not remembered (it raises its error each time)."""
-    images = {}
+def _remembered(real, key_of):
+    """``real`` remembered by ``key_of`` of its arguments (None: not remembered).  Each
+    call gets its own copy of the result, as a fresh call would give it (a pickle of
+    it, made once: a third of the time of copy.deepcopy); a call that raises is not
+    remembered (it raises its error each time)."""
+    kept = {}
 
-    def build_image(paths, machine):
-        try:
-            key = (machine.model.name, len(machine.memory),
-                   tuple((str(p), Path(p).read_bytes()) for p in paths))
-        except OSError:
-            return real(paths, machine)
-        if key not in images:
-            images[key] = real(paths, machine)
-        return copy.deepcopy(images[key])
-    return build_image
-
-
-def _assembled(real):
-    """``assemble`` as ``assembler.build`` calls it (``asm``, ``link``, ``boot`` and
-    tools.load_order), remembered by its whole input: each file's name and text, the
-    machine, the options.  The command-line tests assemble the program's sixteen files
-    again and again; each call gets its own copy of the result (a pickle of it, made
-    once: a third of the time of copy.deepcopy, a sixth of assembling again)."""
-    results = {}
-
-    def assemble(sources, machine, **options):
-        key = (tuple(tuple(s) for s in sources), machine, tuple(sorted(options.items())))
-        if key in results:
-            return pickle.loads(results[key])
-        result = real(sources, machine, **options)
-        results[key] = pickle.dumps(result, pickle.HIGHEST_PROTOCOL)
+    def remembered(*args, **kwargs):
+        key = key_of(*args, **kwargs)
+        if key is None:
+            return real(*args, **kwargs)
+        if key in kept:
+            return pickle.loads(kept[key])
+        result = real(*args, **kwargs)
+        kept[key] = pickle.dumps(result, pickle.HIGHEST_PROTOCOL)
         return result
-    return assemble
+    return remembered
+
+
+def _image_key(paths, machine):
+    """``build_image`` by what it reads (each file's bytes, the machine model, the
+    memory size): the suite boots the same program in-process dozens of times
+    (``ddp116 boot``, ``profile``, ``plot`` through ``tools.cli.main``)."""
+    try:
+        return (machine.model.name, len(machine.memory),
+                tuple((str(p), Path(p).read_bytes()) for p in paths))
+    except OSError:
+        return None
+
+
+def _assembly_key(sources, machine, **options):
+    """``assemble`` as ``assembler.build`` calls it (``asm``, ``link``, ``boot`` and
+    tools.load_order) by its whole input: each file's name and text, the machine, the
+    options.  The command-line tests assemble the program's sixteen files again and
+    again (a copy takes a sixth of the time of assembling again)."""
+    return tuple(tuple(s) for s in sources), machine, tuple(sorted(options.items()))
 
 
 @pytest.fixture(scope="session", autouse=True)
 def assembled_once():
     with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(tools.boot, "build_image", _memo(tools.boot.build_image))
-        mp.setattr(assembler.build, "assemble", _assembled(assembler.build.assemble))
+        mp.setattr(tools.boot, "build_image",
+                   _remembered(tools.boot.build_image, _image_key))
+        mp.setattr(assembler.build, "assemble",
+                   _remembered(assembler.build.assemble, _assembly_key))
         yield
 
 
