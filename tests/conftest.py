@@ -2,11 +2,13 @@
 from __future__ import annotations
 
 import gc
+import inspect
 import pickle
 from pathlib import Path
 
 import pytest
 
+import assembler.assemble
 import assembler.build
 import tools.boot
 
@@ -41,12 +43,22 @@ def _image_key(paths, machine):
         return None
 
 
+#: assemble()'s options and their defaults: an option given with its default value is
+#: the same assembly as one left out (``asm`` gives them all, ``boot`` none)
+_DEFAULTS = {name: p.default for name, p in
+             inspect.signature(assembler.assemble.assemble).parameters.items()
+             if p.kind is p.KEYWORD_ONLY}
+
+
 def _assembly_key(sources, machine, **options):
     """``assemble`` as ``assembler.build`` calls it (``asm``, ``link``, ``boot`` and
     tools.load_order) by its whole input: each file's name and text, the machine, the
     options.  The command-line tests assemble the program's sixteen files again and
     again (a copy takes a sixth of the time of assembling again)."""
-    return tuple(tuple(s) for s in sources), machine, tuple(sorted(options.items()))
+    given = tuple(sorted((k, v) for k, v in options.items()
+                         if not (k in _DEFAULTS and type(v) is type(_DEFAULTS[k])
+                                 and v == _DEFAULTS[k])))
+    return tuple(tuple(s) for s in sources), machine, given
 
 
 @pytest.fixture(scope="session", autouse=True)

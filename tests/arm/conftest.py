@@ -14,6 +14,7 @@ machine time::
 """
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import pytest
@@ -44,7 +45,9 @@ def program_source(name_or_text: str, lib: bool = True) -> tuple[str, str]:
     return name, text
 
 
+@functools.lru_cache(maxsize=None)
 def assemble_program(name_or_text: str, lib: bool = True):
+    """The program assembled once per run (a Rig only reads it: words, symbols)."""
     result = assemble([program_source(name_or_text, lib)])
     assert result.ok, "\n".join(str(d) for d in result.diagnostics)
     assert result.start is not None, "the program's END card names no start"
