@@ -41,6 +41,7 @@ HLT_WORD = 0              # HLT: a path that reaches one is not the one a block 
 TURNS = "@turns"          # in a way out: the whole turns a looping block made (translate)
 LAST = "@last"            # the start of a block's last instruction (translate)
 SWAP = "A, B = B, A"
+DYN_SHIFT = -1            # in ``words``: a shift the program keeps changing (core.block_key)
 
 # bodies of the memory-reference instructions that neither branch nor skip, in terms
 # of ``ea`` (the effective address) and the register names of core.build; a store
@@ -395,6 +396,22 @@ def _tail(w, a, mach, out):
     return "tail"
 
 
+def _dyn_shift(a, mach, out):
+    """The word at ``a``, a shift when translated that the program keeps changing:
+    run by the handler of the word there when the block runs (its time beyond a
+    fetch added, the block going on only if its last instruction still starts before
+    ``stop``, P as the handler leaves it: an illegal one stops); the block leaves
+    before it if it is no longer a shift."""
+    out.unswap()
+    out.emit(f"w = M[{out.pos(a)}]\nif w & 0o176000 != 0o040000:")
+    out.leave_before(a, 3)
+    out.emit(f"P = {out.pos((a + 1) & mach.pmask)}\n"
+             f"cyc += (T[w] or decode_into(w))() - {ISA.FETCH}\nif cyc + {LAST} >= stop:")
+    out.emit(f"cyc += {out.acc + ISA.FETCH}{TURNS}\nic[0] += {out.n + 1}{TURNS}\nreturn", 3)
+    out.acc += ISA.FETCH; out.n += 1
+    out.varied = True
+
+
 def translate(start, words, classify, mach, seen=lambda a: 0, peek=None):
     """Source of the block starting at ``start`` (``words``: address -> word, enough
     of memory from ``start`` on; ``classify(w)`` says what the interpreter makes of a
@@ -412,8 +429,13 @@ def translate(start, words, classify, mach, seen=lambda a: 0, peek=None):
             break
         w = words[a]
         hi = max(hi, a + 1)
-        kind = classify(w, dp)
         at, n0, mark = out.acc, out.n, len(out.lines)
+        if w == DYN_SHIFT:
+            _dyn_shift(a, mach, out)
+            last_at = at
+            a += 1
+            continue
+        kind = classify(w, dp)
         if kind is None:
             end = _tail(w, a, mach, out)
             last_at = at

@@ -4130,20 +4130,35 @@ def build(cfg, M, bus, clock, devtab, ic):
 
     def block_key(p):
         """What a block at ``p`` is translated from, as the key of ``translated``,
-        and the end of the words it may cover."""
-        # a word the program keeps changing is interpreted; a bank's low words are
-        # never in a block (blocks.in_block_range): the next bank's start ends it
+        the end of the words it may cover and the shifts among them the program
+        keeps changing (holes: read when the block runs, blocks.DYN_SHIFT)."""
+        # a word the program keeps changing is interpreted (a shift: a hole); a
+        # bank's low words are never in a block (blocks.in_block_range): the next
+        # bank's start ends it
         end = min(p + BLK.MAX_LEN + 2, size, (p | 0o37777) + 1) if p & 0o37760 else p
+        holes = ()
         x = WR.find(WR_MAX, p, end)
-        if x >= 0:
-            end = x
+        while x >= 0:
+            if x == p or M[x] & 0o176000 != 0o040000:
+                end = x
+                break
+            holes += (x,)
+            x = WR.find(WR_MAX, x + 1, end)
         # what the translation depends on besides the words: the start's place in
         # its sector, its bank, whether its sector is a bank's first, the memory's end
         return (EXT, DP, p & 0o777, p & 0o40000, not p & 0o37000,
-                p + BLK.MAX_LEN + 4 >= size, tuple(M[p:end])), end
+                p + BLK.MAX_LEN + 4 >= size, tuple(words_of(p, end, holes))), end, holes
+
+    def words_of(lo, hi, holes):
+        """The words lo..hi-1, the holes' as blocks.DYN_SHIFT."""
+        ws = M[lo:hi]
+        for x in holes:
+            if x < hi:
+                ws[x - lo] = BLK.DYN_SHIFT
+        return ws
 
     def make_block(p, i):
-        key, end = block_key(p)
+        key, end, holes = block_key(p)
         r = translated.get(key, False)
         mach = MACH[(EXT, DP)]
         if r is False:
@@ -4156,13 +4171,13 @@ def build(cfg, M, bus, clock, devtab, ic):
             translated[key] = r
         if r is None:            # interpreted, until one of its first two words changes
             if end > p:          # (for ever if the first keeps changing)
-                watch(i, p, min(p + 2, end))
+                watch(i, p, min(p + 2, end), holes)
             return None
         src, length = r
         code = _placed(src, p, mach)
         fn = types.FunctionType(code, globals(), code.co_name, None,
                                 tuple(CELLS[n] for n in code.co_freevars))
-        watch(i, p, p + length)
+        watch(i, p, p + length, holes)
         BE[i] = EP
         return fn
 
@@ -4171,16 +4186,18 @@ def build(cfg, M, bus, clock, devtab, ic):
         while no block started there (up to HOT), HOT once one does or failed to."""
         return heat[a + MACH[(EXT, DP)].base] if BT[a] is unk else HOT
 
-    def watch(i, lo, hi):
-        """Block ``i`` was made from the words lo..hi-1: a store there drops it."""
-        spans[i] = (lo, hi); bwords[i] = M[lo:hi]
+    def watch(i, lo, hi, holes):
+        """Block ``i`` was made from the words lo..hi-1 but its holes: a store there
+        drops it."""
+        spans[i] = (lo, hi, holes); bwords[i] = words_of(lo, hi, holes)
         for x in range(lo, hi):
-            cover.setdefault(x, set()).add(i)
-            CF[x] = 1
+            if x not in holes:
+                cover.setdefault(x, set()).add(i)
+                CF[x] = 1
 
     def drop(s):
         """Forget block (or failed translation) ``s``: its start is looked at again."""
-        lo, hi = spans.pop(s)
+        lo, hi, _ = spans.pop(s)
         del bwords[s]
         BT_OF[MODES[s // size]][s % size] = unk; heat[s] = 0
         for x in range(lo, hi):
@@ -4199,7 +4216,7 @@ def build(cfg, M, bus, clock, devtab, ic):
 
     def stale(s):
         """First entry of block ``s`` in this run: are its words still the same?"""
-        if M[spans[s][0]:spans[s][1]] == bwords[s]:
+        if words_of(*spans[s]) == bwords[s]:
             BE[s] = EP
         else:
             drop(s)

@@ -398,3 +398,26 @@ def test_jumps_through_a_switched_pointer_same_both_ways(model, words, seed):
     mem[PTR] = [a if seed % 2 else b, a, b]
     r = same_both_ways(model, mem, irqs, ready_every, limit, memory_words=words)
     assert r["instructions"] > 50
+
+
+@pytest.mark.parametrize("model,words", [("ddp116", None), ("h316", 32768)])
+@pytest.mark.parametrize("seed", range(10))
+def test_a_shift_the_program_counts_up_same_both_ways(model, words, seed):
+    """A shift word the program keeps changing (an IRS on it each turn: AB16-CCT4's
+    shift tests) is run inside the block as the shift it is when it runs
+    (blocks.DYN_SHIFT), of whatever count and kind, an illegal one too; the block
+    leaves before it once it is no longer a shift (here a JMP through X)."""
+    mem, irqs, ready_every, limit = program(seed, model)
+    rng = random.Random(3000 + seed)
+    full = isa.MODELS[model].full_516
+    before = straight(rng, rng.randrange(1, 5), full)
+    after = straight(rng, rng.randrange(1, 5), full)
+    at = CODE + len(before)
+    # (counting up into the 516's shift codes, illegal on the DDP-116; on the H316 up
+    # to 0o042000, JMP 0,1)
+    top = 0o041777 if full else 0o041677
+    shift = top - rng.randrange(10, 40) if seed % 2 else 0o040000 | rng.randrange(0, 0o1300)
+    mem[CODE] = before + [shift] + after + [IRS | CUR | (at & 0o777), IRS | 0o77,
+                                            JMP | CUR | (CODE & 0o777), HLT]
+    r = same_both_ways(model, mem, irqs, ready_every, limit, memory_words=words)
+    assert r["instructions"] > 50
