@@ -140,3 +140,25 @@ def test_state_flags_hand_below_floor(z, n, below):
     counts[6] = C.AXIS_BY_NAME["Z"].to_counts(z)
     p = ServoPlant(initial_counts=counts, hand_length=n)
     assert p.state()["below_floor"] is below
+
+
+def test_an_axis_at_rest_is_settled_while_another_moves():
+    """docs/hardware.md section 8 (choice): an axis that has come to rest while
+    another still moves is settled at once -- its filter exactly on its bridge
+    input, no current -- and left out of the steps, not stepped on at float-noise
+    level until the whole plant rests."""
+    p = ServoPlant()
+    p.set_computer_control(True, 0.0)
+    p.set_buffer(0, C.REST_COUNTS[0] + 3, 0.0)      # SP: 3 counts
+    p.set_buffer(3, C.REST_COUNTS[3] + 40, 0.0)     # SR: 40 counts, about 1.2 s
+    for ms in range(1, 1001):
+        p.advance_to(ms * 1e-3)
+    s = p.state()
+    assert not p.at_rest and s["velocity_counts"][3] > 0.0
+    assert s["velocity_counts"][0] == 0.0 and s["drive"][0] == 0.0
+    assert p.filtered_error()[0] == p.buffers[0] - p.pot_counts()[0]
+    assert abs(p.buffers[0] - p.pot_counts()[0]) < C.AMP_DEAD_BAND
+    pot = p.pot_counts()[0]
+    for ms in range(1001, 1101):
+        p.advance_to(ms * 1e-3)
+    assert p.pot_counts()[0] == pot and p.state()["velocity_counts"][3] > 0.0
