@@ -4293,9 +4293,20 @@ def build(cfg, M, bus, clock, devtab, ic):
         cyc += ISA.INTERRUPT + n - INDIRECT   # the level through '63 is in INTERRUPT
         ic[0] += 1
 
+    def restart_held():
+        """After a halt: True if it was a HLT while START is down, which the release
+        restarts (the machine runs on from the release)."""
+        nonlocal start_held, cyc, halted, reason
+        if reason == "HLT" and start_held:
+            start_held = False
+            cyc = max(cyc, start_release)
+            halted = False; reason = ""
+            return True
+        return False
+
     def run(limit, bps=(), tracer=None, max_instr=None):
         """Run until HLT, a stop, a breakpoint or machine time ``limit``."""
-        nonlocal halted, reason, stop, cap, enb, PI, cyc, start_held, loop_seen, wl_p, wl_hit, EP
+        nonlocal halted, reason, stop, cap, enb, PI, cyc, loop_seen, wl_p, wl_hit, EP
         halted = False; reason = ""
         EP += 1                 # memory may have been written from outside since
         loop_seen = wl_p = wl_hit = -1    # loops are skipped once seen whole in this run
@@ -4312,11 +4323,7 @@ def build(cfg, M, bus, clock, devtab, ic):
                 clock.run_due()
                 clock.now = cyc
             if halted:
-                if reason == "HLT" and start_held:
-                    # halted while START is down: the release restarts the machine
-                    start_held = False
-                    cyc = max(cyc, start_release)
-                    halted = False; reason = ""
+                if restart_held():
                     continue
                 break
             if cyc >= limit:
@@ -4367,11 +4374,8 @@ def build(cfg, M, bus, clock, devtab, ic):
 
     def run_free(limit):
         """run() with no breakpoint, tracer or instruction count: the common case,
-        on the path a device event takes (one pass per event), so with the inner
-        loop (inner()) written into it rather than called."""
-        nonlocal P, cyc, stop, cap, enb, PI, halted, reason, start_held
-        m = M
-        pm = pmask
+        and the path of every device event (one pass each), with only its tests."""
+        nonlocal stop, cap, enb, PI, reason
         while True:
             nt = clock.next_time
             if nt <= cyc:
@@ -4380,11 +4384,7 @@ def build(cfg, M, bus, clock, devtab, ic):
                 clock.now = cyc
                 nt = clock.next_time
             if halted:
-                if reason == "HLT" and start_held:
-                    # halted while START is down: the release restarts the machine
-                    start_held = False
-                    cyc = max(cyc, start_release)
-                    halted = False; reason = ""
+                if restart_held():
                     continue
                 break
             if cyc >= limit:
@@ -4401,20 +4401,7 @@ def build(cfg, M, bus, clock, devtab, ic):
                 stop = nt if nt < limit else limit
                 if wl_hit >= 0:
                     wait_loop(stop)
-            count = 0
-            while cyc < stop:
-                b = BT[P]
-                if b is None:
-                    w = m[P]
-                    P = (P + 1) & pm
-                    h = T[w]
-                    if h is None:
-                        h = decode_into(w)  # first execution of this word
-                    cyc += h()
-                    count += 1
-                else:
-                    b()                     # a block, or unk()
-            ic[0] += count
+            inner()
             if enb == 2:
                 enb = 0
                 PI = True
