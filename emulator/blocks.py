@@ -172,7 +172,8 @@ def _ea_source(w, a, mach, out):
             ea = "(iw + M[0]) & 0o77777" if w & 0x4000 else "iw"
             out.emit(f"ea = ({ea}) & {pm}")
             return ISA.INDIRECT
-        out.emit(f"ea = ((M[0] + {Y}) & 0o77777) & {pm}" if w & 0x4000 else f"ea = {Y}")
+        out.emit((f"ea = (M[0] + {Y}) & {0o77777 & pm}" if Y else f"ea = M[0] & {0o77777 & pm}")
+                 if w & 0x4000 else f"ea = {Y}")
         return 0
     bank = y & 0o40000
     if w & 0x4000:
@@ -187,8 +188,13 @@ def _ea_source(w, a, mach, out):
     out.emit(f"iw = M[{yx} & {pm}]" if yx else f"iw = M[{Y}]")
     out.emit("if iw & 0x8000:")
     out.leave_before(a, 3)
-    v = "(iw + M[0] if iw & 0x4000 else iw)"
-    out.emit(f"ea = {bank} | ({v} & 0o37777)" if bank else f"ea = {v} & {pm & 0o37777}")
+    # (a pointer with no flag is below '40000: no mask for it in a 16K or 32K memory)
+    if pm & 0o37777 == 0o37777:
+        out.emit(f"ea = {bank} | ((iw + M[0]) & 0o37777) if iw & 0x4000 else {bank} | iw" if bank
+                 else "ea = (iw + M[0]) & 0o37777 if iw & 0x4000 else iw")
+    else:
+        v = "(iw + M[0] if iw & 0x4000 else iw)"
+        out.emit(f"ea = {v} & {pm & 0o37777}")
     return ISA.INDIRECT
 
 

@@ -3547,12 +3547,14 @@ def build(cfg, M, bus, clock, devtab, ic):
         SC = 0 if n >= 32 else n
         return cost + n * ISA.NRM_PER_PLACE
     def g_dbl(cost=B_COST["DBL"]):
-        nonlocal DP
-        DP = True; retable()
+        nonlocal DP, T, BT, xmask       # (retable(), written in: AB16 and O16 switch often)
+        DP = True
+        T, BT, xmask = tables.get((EXT, True, ext_off)) or new_mode()
         return cost
     def g_sgl(cost=B_COST["SGL"]):
-        nonlocal DP
-        DP = False; retable()
+        nonlocal DP, T, BT, xmask
+        DP = False
+        T, BT, xmask = tables.get((EXT, False, ext_off)) or new_mode()
         return cost
     def g_exa(cost=B_COST["EXA"]):
         nonlocal EXT, ext_off, jkeep
