@@ -567,8 +567,9 @@ def block_name(start, mach):
 def markers_kept(src, code):
     """Whether every marker constant of the compiled code is one the source wrote
     (none folded with another constant by the compiler; dead code may drop some)."""
-    written = {int(x) for x in re.findall(r"\b\d{15,}\b", src)}
-    return {c for c in code.co_consts if type(c) is int and c >= MARKED} <= written
+    # (every marker has 15 digits and no other number written has as many, so a
+    # marker's digits in the source are that marker)
+    return all(str(c) in src for c in code.co_consts if type(c) is int and c >= MARKED)
 
 
 def place(code, start, mach):
