@@ -71,9 +71,19 @@ def assembled_once():
         yield
 
 
+#: the cyclic collector's thresholds for the test run (Python's: 700, 10, 10).  A
+#: machine is a web of closures with lists of 16K-128K words (memory, block tables)
+#: that every collection of its generation walks; most machines are dropped within
+#: a test, so collecting the youngest generation after 5,000 allocations, not 700,
+#: finds more of them already dead, and fewer live ones are walked again in the older
+#: generations (whole suite: 11.4 -> 7.4 s in the collector, peak memory 345 -> 369 MB)
+GC_THRESHOLDS = (5000, 20, 10)
+
+
 def pytest_collection_finish(session):
     """What collection built (modules, numpy, the test items) lives to the end of the
     run: frozen out of the cyclic collector's way, so that its full collections, run
     as the tests make and drop machines, do not walk all of it again each time."""
     gc.collect()
     gc.freeze()
+    gc.set_threshold(*GC_THRESHOLDS)
