@@ -107,7 +107,7 @@ def build(cfg, M, bus, clock, devtab, ic):
     MODES = [(e, d) for e in (False, True) for d in (False, True)]
     BT_OF = {}                      # (EXT, DP) -> block table
     MACH = {md: BLK.Machine(pmask, big, md[0], md[1], size * i) for i, md in enumerate(MODES)}
-    CF = [0] * size; WR = bytearray(size); BE = [0] * (4 * size); EP = 0
+    CF = bytearray(size); WR = bytearray(size); BE = [0] * (4 * size); EP = 0
     heat = bytearray(4 * size)
     spans = {}; bwords = {}; cover = {}
     # (mode, where the start is in its sector, the words it saw...) -> what
