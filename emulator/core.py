@@ -96,6 +96,7 @@ def build(cfg, M, bus, clock, devtab, ic):
     # wait_loop: the I/O that did not skip (wl_hit), and the state after the last time
     wl_hit = -1; wl_p = -1; wl_st = None; wl_snap = None; wl_cyc = 0; wl_ic = 0
     wl_gen = None; wl_cool = 0; wl_wait = 0
+    waited = 0              # half-cycles wait_loop skipped: idle, waiting for a device
     # blocks (emulator/blocks.py), translated for each mode (extended or not, double
     # precision or not): BT[address] is the block starting there, None for
     # "interpret", unk for "not looked at yet".  A block's id is its start + size x
@@ -3817,7 +3818,7 @@ def build(cfg, M, bus, clock, devtab, ic):
         before the next event, so time advances to the first instruction boundary
         at or after ``stop`` exactly as if every iteration had run.  Any other loop
         behind the I/O is looked at by wait_loop() (the inner loop stops for it)."""
-        nonlocal P, wl_hit, wl_wait, stop
+        nonlocal P, wl_hit, wl_wait, stop, waited
         if not skip_ok:
             return cost
         w2 = M[P]
@@ -3837,9 +3838,11 @@ def build(cfg, M, bus, clock, devtab, ic):
         tj = j * period + cost
         if tj < k * period:
             ic[0] += 2 * j
+            waited += tj - cost
             return tj
         P = (P - 1) & pmask
         ic[0] += 2 * k - 1
+        waited += k * period - cost
         return k * period
 
     def wait_loop(horizon):
@@ -3849,7 +3852,8 @@ def build(cfg, M, bus, clock, devtab, ic):
         event scheduled, dispatched or cancelled, no I/O that acts), every further
         turn of the loop is the same turn: whole turns are skipped up to ``horizon``
         (the next event or the run's limit), and the loop runs on from there."""
-        nonlocal cyc, wl_hit, wl_p, wl_st, wl_snap, wl_cyc, wl_ic, wl_gen, wl_cool, wl_wait
+        nonlocal cyc, wl_hit, wl_p, wl_st, wl_snap, wl_cyc, wl_ic, wl_gen, wl_cool, wl_wait, \
+            waited
         here = wl_hit
         wl_hit = -1
         st = (P, A, B, C, SC, PI, enb, mask, SS, EXT, DP, ext_off, start_req, start_held)
@@ -3861,6 +3865,7 @@ def build(cfg, M, bus, clock, devtab, ic):
                 if k > 0:
                     cyc += k * period
                     ic[0] += k * (ic[0] - wl_ic)
+                    waited += k * period
                 wl_cool = 0
                 wl_cyc = cyc; wl_ic = ic[0]
                 return
@@ -4460,7 +4465,8 @@ def build(cfg, M, bus, clock, devtab, ic):
     def get(name):
         return {"A": A, "B": B, "P": P, "C": C, "X": M[0], "SC": SC, "PI": PI,
                 "MASK": mask, "EXT": EXT, "DP": DP, "SS": SS, "CYC": cyc,
-                "HALTED": halted, "REASON": reason, "ENB": enb, "BLOCKS": len(spans)}[name]
+                "HALTED": halted, "REASON": reason, "ENB": enb, "BLOCKS": len(spans),
+                "WAITED": waited}[name]
 
     def put(name, v):
         nonlocal A, B, P, C, SC, PI, mask, SS, cyc, unprot, skip_ok, ilog

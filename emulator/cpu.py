@@ -65,6 +65,12 @@ class CPU:
         return self._icount[0]
 
     @property
+    def waited(self) -> int:
+        """Half-cycles the wait-loop skip has jumped over so far: machine time the
+        program spent waiting for a device (a host that shows it may rest meanwhile)."""
+        return self._core["get"]("WAITED")
+
+    @property
     def halted(self) -> bool:
         return self._core["get"]("HALTED")
 

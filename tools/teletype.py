@@ -17,6 +17,8 @@ import select
 import sys
 import time
 
+from emulator.clock import NEVER
+
 ESCAPE_KEY = 0o005          # Ctrl-E
 SLICE_S = 0.02              # machine time run between looks at the keyboard
 QUIET_S = 0.25              # output silence that, in input mode, means "waiting for keys"
@@ -124,6 +126,7 @@ class Session:
             trace = tracer
             if trace is None and self.mon is not None and self.mon.trace_file is not None:
                 trace = self.mon.tracer()        # 'trace FILE' typed in the monitor
+            c0, w0 = cpu.cycles, cpu.waited
             reason = cpu.run(end, breakpoints=breakpoints, tracer=trace)
             if reason not in ("limit", ""):
                 self.reason = reason
@@ -141,8 +144,10 @@ class Session:
             if self.lines or self.typing:
                 self._feed()
             if self.interactive:
-                # scripted lines first (boot --stay), then the keyboard
-                if self._keyboard():
+                # scripted lines first (boot --stay), then the keyboard; a machine that
+                # can only wait for a key lets the host wait for it too
+                rest = SLICE_S if self.speed is None and self._idle(c0, w0) else 0
+                if self._keyboard(rest):
                     wall0, mach0 = time.monotonic(), m.seconds
             elif not self.lines and not self.typing and self.waiting_for_input():
                 self.reason = "script done"
@@ -157,11 +162,21 @@ class Session:
         self.out.flush()
         return self.reason
 
-    def _keyboard(self) -> bool:
-        """Pass typed keys on; returns True after a visit to the monitor."""
+    def _idle(self, c0: int, w0: int) -> bool:
+        """Only a key can change anything: the last slice was mostly skipped in a wait
+        loop, nothing is scheduled and nothing scripted is left to type.  (Without
+        this, --speed max at the prompt spins the host through empty slices.)"""
+        cpu = self.m.cpu
+        return (not self.lines and not self.typing and self.m.clock.next_time >= NEVER
+                and 2 * (cpu.waited - w0) > cpu.cycles - c0)
+
+    def _keyboard(self, wait: float = 0) -> bool:
+        """Pass typed keys on (waiting up to ``wait`` seconds for the first); returns
+        True after a visit to the monitor."""
         fd = sys.stdin.fileno()
         visited = False
-        while select.select([fd], [], [], 0)[0]:
+        while select.select([fd], [], [], wait)[0]:
+            wait = 0
             data = os.read(fd, 64)
             if not data:
                 self.quit = True
