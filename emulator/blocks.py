@@ -283,6 +283,7 @@ def _mr(kind, w, a, mach, out, words, seen, peek):
         if hit:
             out.emit(f"if {hit}:\n    inval(ea)")
         out.leave(f"(ea + 1) & {mach.pmask}", total, out.n + 1, 2)
+        out.acc = total; out.n += 1                    # (a block of one word and a JST)
         return "end"
     if name == "CAS":
         ways = [pn, (pn + 1) & mach.pmask, (pn + 2) & mach.pmask]    # A >, =, < M[ea]

@@ -421,3 +421,35 @@ def test_a_shift_the_program_counts_up_same_both_ways(model, words, seed):
                                             JMP | CUR | (CODE & 0o777), HLT]
     r = same_both_ways(model, mem, irqs, ready_every, limit, memory_words=words)
     assert r["instructions"] > 50
+
+
+SUB_A, SUB_B, SUB_PTR = 0o1400, 0o1500, 0o373
+
+
+@pytest.mark.parametrize("model,words", [("ddp116", None), ("h316", 32768)])
+@pytest.mark.parametrize("seed", range(10))
+def test_a_word_and_a_jst_same_both_ways(model, words, seed):
+    """One word and a JST are a block (DAP-16's buffer clear: LDA / JST* / JMP back):
+    here through a pointer the subroutines switch between them, a direct JST as
+    well, one subroutine storing an index flag into the other's return word (a JST
+    keeps it: its JMP* returns through X) and over the other's JMP* (a store into a
+    block)."""
+    mem, irqs, ready_every, limit = program(seed, model)
+    rng = random.Random(4000 + seed)
+    full = isa.MODELS[model].full_516
+    d = rng.randrange(DATA, DATA + 0o60)
+    code = [LDA | d, JST | IND | SUB_PTR, JMP | CUR | ((CODE + 4) & 0o777), HLT,
+            rng.choice([LDA | d, 0o140040]), JST | CUR | (SUB_B & 0o777),
+            IRS | 0o77, JMP | CUR | (CODE & 0o777), HLT]
+    mem[CODE] = code
+    ret_a = JMP | IND | CUR | (SUB_A & 0o777)
+    mem[SUB_A] = [0] + straight(rng, rng.randrange(1, 4), full) + [
+        LDA | CONSTS + 10, STA | SUB_PTR, 0o140040, STA | 0, ret_a]      # X = 0
+    mem[SUB_B] = [0] + straight(rng, rng.randrange(1, 4), full) + [
+        LDA | CONSTS + 11, STA | SUB_PTR, LDA | CONSTS + 12, STA | CUR | (SUB_A & 0o777),
+        LDA | CONSTS + 13, STA | CUR | ((SUB_A + len(mem[SUB_A]) - 1) & 0o777),
+        JMP | IND | CUR | (SUB_B & 0o777)]
+    mem[CONSTS + 10] = [SUB_B if seed % 2 else SUB_A, SUB_A, IDX, ret_a]
+    mem[SUB_PTR] = [SUB_A]
+    r = same_both_ways(model, mem, irqs, ready_every, limit, memory_words=words)
+    assert r["instructions"] > 50
