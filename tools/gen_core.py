@@ -8,8 +8,9 @@ mode (direct sector 0 / current sector, indexed, once-indirect, general) so that
 the common modes compute their effective address inline, with no call.  That is
 17 x 7 small functions; they are written from the short bodies below and the costs
 in emulator/isa.py into the part of emulator/core.py between the GENERATED
-markers, a real source file that linters, tracebacks and profiles see.  The rest
-of emulator/core.py is written by hand.
+markers, a real source file that linters, tracebacks and profiles see, grouped
+per instruction: a machine makes an instruction's factories at its first decode
+of it.  The rest of emulator/core.py is written by hand.
 """
 from __future__ import annotations
 
@@ -134,17 +135,22 @@ def factory_source(op: str, mode: str) -> str:
 
 
 def generate_region() -> str:
-    """The generated part of build(): the factories, FACT and DP_OF."""
+    """The generated part of build(): per instruction a maker of its factories (one
+    per addressing mode), FACT_OF (name -> maker) and DP_OF.  A machine makes an
+    instruction's factories at its first decode of it (decode_mr): 19 closures at
+    build() rather than 228, most of which a short run never uses."""
     names = []
     for mn, _extra in list(isa.MR.values()) + [("LDX", isa.LDX_EXTRA)]:
         names += [mn] + ([DP_OF[mn]] if mn in DP_OF else [])
-    facts, keys = [], []
+    makers = []
     for name in names:
-        for mode in EA_PREFIX:
-            facts.append(factory_source(name, mode))
-            keys.append(f'("{name}", "{mode}"): mk_{name}_{mode}')
-    body = "\n\n".join(facts)
-    body += "\n\nFACT = {\n" + "".join(f"    {k},\n" for k in keys) + "}\n"
+        facts = "\n\n".join(factory_source(name, mode) for mode in EA_PREFIX)
+        modes = "".join(f'        "{mode}": mk_{name}_{mode},\n' for mode in EA_PREFIX)
+        makers.append(f"def fact_{name}():\n"
+                      + "".join(("    " + ln if ln else ln) + "\n" for ln in facts.split("\n"))
+                      + "    return {\n" + modes + "    }")
+    body = "\n\n".join(makers)
+    body += "\n\nFACT_OF = {\n" + "".join(f'    "{n}": fact_{n},\n' for n in names) + "}\n"
     body += "DP_OF = {" + ", ".join(f'"{k}": "{v}"' for k, v in DP_OF.items()) + "}\n"
     indented = "".join(("    " + ln if ln else ln) + "\n" for ln in body.split("\n"))
     return BEGIN + indented.rstrip("\n") + "\n" + END
