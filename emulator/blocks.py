@@ -147,7 +147,7 @@ class _Writer:
         if isinstance(p_expr, int):           # (a str is written as it is)
             p_expr = self.pos(p_expr)
         self.emit((f"{SWAP}\n" if self.swapped else "")
-                  + f"P = {p_expr}\ncyc += {acc}{TURNS}\nic[0] += {n}{TURNS}\nreturn", indent)
+                  + f"P = {p_expr}\ncyc += {acc}{TURNS}\nreturn {n}{TURNS}", indent)
 
     def leave_before(self, a, indent):
         """Leave before the instruction at ``a`` (the interpreter runs it)."""
@@ -397,8 +397,8 @@ def _tail(w, a, mach, out):
     would call it (P past it, the time at its start); whatever it does to P, the
     time, the tables or ``stop`` takes effect after the block."""
     out.unswap()
-    out.emit(f"cyc += {out.acc}\nic[0] += {out.n + 1}\nP = {out.pos((a + 1) & mach.pmask)}\n"
-             f"cyc += (T[{w}] or decode_into({w}))()\nreturn")
+    out.emit(f"cyc += {out.acc}\nP = {out.pos((a + 1) & mach.pmask)}\n"
+             f"cyc += (T[{w}] or decode_into({w}))()\nreturn {out.n + 1}")
     out.n += 1
     return "tail"
 
@@ -414,7 +414,7 @@ def _dyn_shift(a, mach, out):
     out.leave_before(a, 3)
     out.emit(f"P = {out.pos((a + 1) & mach.pmask)}\n"
              f"cyc += (T[w] or decode_into(w))() - {ISA.FETCH}\nif cyc + {LAST} >= stop:")
-    out.emit(f"cyc += {out.acc + ISA.FETCH}{TURNS}\nic[0] += {out.n + 1}{TURNS}\nreturn", 3)
+    out.emit(f"cyc += {out.acc + ISA.FETCH}{TURNS}\nreturn {out.n + 1}{TURNS}", 3)
     out.acc += ISA.FETCH; out.n += 1
     out.varied = True
 
@@ -530,8 +530,8 @@ def translate(start, words, classify, mach, seen=lambda a: 0, peek=None):
         src += [f"    n = (stop - cyc - {last_at + 1}) // {turn} + 1",
                 "    for t in range(n):"]
         src += _turns(out.lines, turn, count) or ["        pass"]
-        src += [f"    cyc += {turn} * n", f"    ic[0] += {count} * n",
-                f"    P = {out.pos(start)}"]
+        src += [f"    cyc += {turn} * n", f"    P = {out.pos(start)}",
+                f"    return {count} * n"]
     else:
         src.append("    while True:")
         src += _turns(out.lines, 0, 0)

@@ -4197,12 +4197,13 @@ def build(cfg, M, bus, clock, devtab, ic):
             DP = keep; retable()
 
     def step1():
-        """One instruction by the interpreter (a block's way out at its first word)."""
+        """One instruction by the interpreter (a block's way out at its first word);
+        returns the count of instructions run, 1, as blocks and unk() do (inner())."""
         nonlocal P, cyc
         w = M[P]
         P = (P + 1) & pmask
         cyc += (T[w] or decode_into(w))()
-        ic[0] += 1
+        return 1
 
     def unk():
         """The first times an address starts a run of instructions: interpret, and
@@ -4215,8 +4216,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             return step1()
         b = make_block(p, i)
         BT[p] = b
-        if b is None:
-            step1()
+        return step1() if b is None else 0
 
     def block_key(p):
         """What a block at ``p`` is translated from, as the key of ``translated``,
@@ -4313,6 +4313,7 @@ def build(cfg, M, bus, clock, devtab, ic):
             BE[s] = EP
         else:
             drop(s)
+        return 0
 
     def poke(ea, v):
         """A store by a device (the RTC's memory increment)."""
@@ -4337,7 +4338,7 @@ def build(cfg, M, bus, clock, devtab, ic):
                 cyc += h()
                 count += 1
             else:
-                b()                     # a block, or unk()
+                count += b()            # a block, or unk(): the instructions it ran
         ic[0] += count
 
     def inner_counted(n):
